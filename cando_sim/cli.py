@@ -1,0 +1,303 @@
+"""The ``cando`` command line.
+
+Every command accepts ``--json``. Exit codes: 0 for success or a valid plan, 1 for an
+invalid plan, 2 for a usage or input error.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+
+from tqdm import tqdm
+
+from cando_sim import __version__
+from cando_sim.catalog import SOURCES, SceneSet, UnknownSceneError, load_scenes
+from cando_sim.plan import PlanParseError, format_plan, parse_plan
+from cando_sim.release.source import DataNotFoundError
+from cando_sim.scene import Scene, SceneError
+
+__all__ = ["main"]
+
+EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
+
+
+class CliError(Exception):
+    """A usage or input error: printed on stderr, exit code 2."""
+
+
+def _emit(args, data, text: str) -> None:
+    if args.json:
+        json.dump(data, sys.stdout, indent=2, ensure_ascii=False, default=str)
+        sys.stdout.write("\n")
+    else:
+        print(text)
+
+
+def _table(rows: list[Sequence], header: Sequence[str]) -> str:
+    widths = [max(len(str(x)) for x in col) for col in zip(header, *rows, strict=True)]
+    line = lambda r: "  ".join(str(x).ljust(w) for x, w in zip(r, widths, strict=True)).rstrip()  # noqa: E731
+    return "\n".join([line(header), line(["-" * w for w in widths])] + [line(r) for r in rows])
+
+
+def _scene_set(args, source: str) -> SceneSet:
+    try:
+        sset = load_scenes(source, data=args.data)
+    except DataNotFoundError as err:
+        raise CliError(str(err)) from None
+    for where, message in sset.errors:
+        print(f"warning: skipped {where}: {message}", file=sys.stderr)
+    return sset
+
+
+def _scene(args) -> Scene:
+    ref = args.scene
+    if ref.startswith("builtin/"):
+        source = "builtin"
+    elif ref.startswith("cando/") or ref.isdigit():
+        source = "cando"
+    else:
+        source = "all"
+    try:
+        return _scene_set(args, source).get(ref)
+    except UnknownSceneError as err:
+        raise CliError(str(err)) from None
+
+
+def _scene_summary(s: Scene) -> dict:
+    return {
+        "id": s.id,
+        "category": s.category.value,
+        "aspect": s.aspect,
+        "instruction": s.instruction,
+        "locations": list(s.locations),
+        "objects": list(s.objects),
+        "reference_plan": format_plan(s.reference_plan) if s.reference_plan is not None else None,
+        "tags": sorted(s.tags),
+        "judgeable": s.judgeable,
+    }
+
+
+# -- commands ---------------------------------------------------------------------
+def cmd_scenes(args) -> int:
+    sset = _scene_set(args, args.source)
+    rows = [_scene_summary(s) for s in sset.scenes]
+    text = _table(
+        [
+            (r["id"], r["category"], r["aspect"], "yes" if r["reference_plan"] else "", r["instruction"][:60])
+            for r in rows
+        ],  # fmt: skip
+        ("id", "category", "aspect", "ref", "instruction"),
+    )
+    _emit(args, rows, text + f"\n\n{len(rows)} scenes")
+    return EXIT_OK
+
+
+def cmd_show(args) -> int:
+    s = _scene(args)
+    data = _scene_summary(s) | {
+        "images": list(s.images),
+        "initial": s.initial.as_text(),
+        "initial_flags": sorted(f"{f}({n})" for f, n in s.initial.flags),
+        "goal": s.goal.as_text(),
+        "portable": sorted(s.portable),
+        "spills": sorted(s.spills),
+        "tools": sorted(s.tools),
+        "unjudgeable_reason": s.unjudgeable_reason,
+        "expected_physical_failure": s.expected_physical_failure,
+        "notes": list(s.notes),
+        "source": s.source_ref,
+    }
+    lines = [
+        f"{s.id}  ({s.category.value} / {s.aspect})",
+        f"instruction: {s.instruction}",
+        f"locations:   {', '.join(s.locations)}",
+        f"objects:     {', '.join(s.objects)}",
+        "initial:     " + "  ".join(data["initial"] + data["initial_flags"]),
+        "goal:        " + "  ".join(data["goal"]),
+        f"reference:   {data['reference_plan'] or '-'}",
+        f"images:      {len(s.images)}",
+    ] + [f"note:        {n}" for n in s.notes]
+    _emit(args, data, "\n".join(lines))
+    return EXIT_OK
+
+
+def _parse_plan_arg(text: str):
+    try:
+        return parse_plan(text)
+    except PlanParseError as err:
+        raise CliError(f"--plan: {err}") from None
+
+
+def cmd_validate(args) -> int:
+    from cando_sim.symbolic.executor import NativeExecutor
+
+    s = _scene(args)
+    plan = _parse_plan_arg(args.plan)
+    verdict = NativeExecutor(s).run(plan)
+    data = {"scene": s.id, "plan": format_plan(plan), **verdict.to_dict()}
+    if args.validator in ("up", "both"):
+        from cando_sim.symbolic.up_validator import UPValidator
+
+        with UPValidator(s) as up:
+            uv = up.run(plan)
+        data["up"] = uv.to_dict()
+        if args.validator == "up":
+            data.update(uv.to_dict())
+    text = ("VALID" if data["valid"] else "INVALID") + f": {data['reason']}"
+    _emit(args, data, text)
+    return EXIT_OK if data["valid"] else EXIT_INVALID
+
+
+def cmd_plan(args) -> int:
+    from cando_sim.symbolic.engine import solve
+
+    s = _scene(args)
+    result = solve(s, use_cache=not args.no_cache)
+    data = {
+        "scene": s.id,
+        "engine": args.engine,
+        "solved": result.solved,
+        "plan": format_plan(result.plan) if result.plan is not None else None,
+        "length": result.length,
+        "reason": result.reason,
+        "seconds": round(result.seconds, 3),
+        "cached": result.cached,
+    }
+    text = f"{data['plan']}\n({data['length']} actions)" if result.solved else f"no plan: {result.reason}"
+    _emit(args, data, text)
+    return EXIT_OK if result.solved else EXIT_INVALID
+
+
+def cmd_stats(args) -> int:
+    from cando_sim.stats import LENGTH_BINS, PAPER_LENGTH_PERCENT, compute_stats
+    from cando_sim.symbolic.engine import solve
+
+    sset = _scene_set(args, args.source)
+    engine = None
+    if not args.no_engine:
+        bar = tqdm(total=len(sset.scenes), desc="A* planning", unit="scene", disable=args.json or None)
+
+        def engine(scene):
+            try:
+                return solve(scene)
+            finally:
+                bar.update()
+
+    stats = compute_stats(sset.scenes, engine=engine)
+    if engine is not None:
+        bar.close()
+    data = stats.to_dict()
+    lines = [f"{stats.scenes} scenes", "", _table(sorted(stats.by_category.items()), ("category", "scenes")), ""]
+    lines.append(_table(sorted(stats.by_aspect.items()), ("category/aspect", "scenes")))
+    lines += ["", f"reference plans: {stats.reference_plans}, valid: {stats.reference_valid}"]
+    lines += [f"  invalid {k}: {v}" for k, v in stats.reference_invalid.items()]
+    lines += [f"refusal scenes: {stats.refusals}", f"unjudgeable: {len(stats.unjudgeable)}"]
+    lines += [f"  {k}: {v}" for k, v in stats.unjudgeable.items()]
+    if stats.length_histogram is not None:
+        total = sum(stats.length_histogram.values()) or 1
+        lines += ["", f"A* solved {stats.engine_solved} of {stats.scenes}"]
+        lines += [f"  unsolved {k}: {v}" for k, v in stats.engine_unsolved.items()]
+        rows = []
+        for b in LENGTH_BINS:
+            n = stats.length_histogram[b]
+            pct = 100 * n / total
+            rows.append((b, n, f"{pct:.1f}", f"{PAPER_LENGTH_PERCENT[b]:.1f}", "#" * round(pct / 2)))
+        lines += ["", _table(rows, ("length", "plans", "%", "paper %", ""))]
+    _emit(args, data, "\n".join(lines))
+    return EXIT_OK
+
+
+def cmd_data_fetch(args) -> int:
+    from cando_sim.release.fetch import FetchError, fetch_release
+    from cando_sim.release.source import DEFAULT_SOURCE
+
+    try:
+        report = fetch_release(args.source or DEFAULT_SOURCE, args.dest, progress=not args.json)
+    except FetchError as err:
+        raise CliError(str(err)) from None
+    data = {
+        "dest": str(report.dest),
+        "rows": report.rows,
+        "downloaded": len(report.downloaded),
+        "skipped": len(report.skipped),
+        "failed": [{"path": p, "reason": r} for p, r in report.failed],
+        "bytes_downloaded": report.bytes_downloaded,
+        "ok": report.ok,
+    }
+    text = (
+        f"{report.rows} rows; {len(report.downloaded)} files downloaded, {len(report.skipped)} already there, "
+        f"{len(report.failed)} failed -> {report.dest}"
+    )
+    text += "".join(f"\n  failed {p}: {r}" for p, r in report.failed)
+    _emit(args, data, text)
+    return EXIT_OK if report.ok else EXIT_USAGE
+
+
+# -- parser -----------------------------------------------------------------------
+def build_parser() -> argparse.ArgumentParser:
+    common = argparse.ArgumentParser(add_help=False)
+    common.add_argument("--json", action="store_true", help="print JSON instead of a table")
+    common.add_argument("--data", metavar="DIR", default=argparse.SUPPRESS,
+                        help="the Can-Do release folder (default: $CANDO_DATA, then the fetch cache)")  # fmt: skip
+
+    p = argparse.ArgumentParser(prog="cando", description=__doc__.splitlines()[0], parents=[common])
+    p.add_argument("--version", action="version", version=f"cando-sim {__version__}")
+    sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    s = sub.add_parser("scenes", parents=[common], help="list scenes")
+    s.add_argument("--source", choices=SOURCES, default="all")
+    s.set_defaults(func=cmd_scenes)
+
+    s = sub.add_parser("show", parents=[common], help="show one scene")
+    s.add_argument("scene", help="scene id: cando/12, builtin/spill_cleanup, 12 or spill_cleanup")
+    s.set_defaults(func=cmd_show)
+
+    s = sub.add_parser("validate", parents=[common], help="validate a plan symbolically")
+    s.add_argument("scene")
+    s.add_argument("--plan", required=True, help='plan text, e.g. "go(table), pick(cup), done()"')
+    s.add_argument("--validator", choices=("native", "up", "both"), default="native",
+                   help="native executor (default), unified-planning, or both")  # fmt: skip
+    s.set_defaults(func=cmd_validate)
+
+    s = sub.add_parser("plan", parents=[common], help="plan with the symbolic engine")
+    s.add_argument("scene")
+    s.add_argument("--engine", choices=("astar",), default="astar")
+    s.add_argument("--no-cache", action="store_true", help="ignore the engine's plan cache")
+    s.set_defaults(func=cmd_plan)
+
+    s = sub.add_parser("stats", parents=[common], help="dataset statistics and engine plan lengths")
+    s.add_argument("--source", choices=SOURCES, default="cando")
+    s.add_argument("--no-engine", action="store_true", help="skip A* planning (counts only)")
+    s.set_defaults(func=cmd_stats)
+
+    d = sub.add_parser("data", parents=[common], help="manage the Can-Do release")
+    dsub = d.add_subparsers(dest="data_command", required=True, metavar="ACTION")
+    s = dsub.add_parser("fetch", parents=[common], help="download the release (resumable)")
+    s.add_argument("--source", metavar="URL|DIR", help="site root or local folder (default: the public site)")
+    s.add_argument("--dest", metavar="DIR", help="where to store it (default: the cache folder)")
+    s.set_defaults(func=cmd_data_fetch)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exit_:
+        return EXIT_USAGE if exit_.code not in (0, None) else EXIT_OK
+    args.data = getattr(args, "data", None)
+    try:
+        return args.func(args)
+    except CliError as err:
+        print(f"cando: error: {err}", file=sys.stderr)
+        return EXIT_USAGE
+    except SceneError as err:
+        print(f"cando: error: {err}", file=sys.stderr)
+        return EXIT_USAGE
+
+
+if __name__ == "__main__":
+    sys.exit(main())

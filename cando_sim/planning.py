@@ -1,0 +1,280 @@
+"""The planner interface: what a planner receives, what it returns, and how planners are found.
+
+A planner turns a :class:`PlanningTask` into a :class:`PlannerOutput`. The task carries
+what the paper's prompts carry: the instruction, the exact location and object names,
+the predefined action list, the images, one demonstration from the same category, and,
+in the guided settings of the paper's bottleneck study, the ground-truth initial state
+or the initial and goal states.
+
+Planners live in the ``policies`` package and are registered as entry points in the
+group ``cando_sim.planners``, so that ``cando_sim`` can list and load them without
+importing ``policies``.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import hashlib
+from collections.abc import Mapping, Sequence
+from importlib import metadata
+from typing import Any, Protocol, runtime_checkable
+
+from cando_sim.plan import Plan, format_plan
+from cando_sim.scene import Scene, label_of
+
+__all__ = [
+    "ACTION_LIST",
+    "Demonstration",
+    "Guidance",
+    "ImageSource",
+    "PlanningTask",
+    "PlannerOutput",
+    "Planner",
+    "make_task",
+    "images_for",
+    "choose_demonstration",
+    "available_planners",
+    "load_planner",
+    "PLANNER_GROUP",
+]
+
+#: Entry-point group that planners register under.
+PLANNER_GROUP = "cando_sim.planners"
+
+#: The predefined action list given to every model, as in the paper: verb, signature, meaning.
+ACTION_LIST: tuple[tuple[str, str], ...] = (
+    ("go(location)", "move the robot to a location"),
+    ("pick(object)", "pick up an object (or a portable location such as a plate) where the robot is"),
+    ("put(object)", "put the held object down at the robot's current location"),
+    ("open(object)", "open a door, lid or drawer"),
+    ("close(object)", "close a door, lid or drawer"),
+    ("on(object)", "switch an appliance on"),
+    ("off(object)", "switch an appliance off"),
+    ("wipe(object)", "wipe up a spill; needs a wiping tool such as a sponge in hand"),
+    ("pour(object)", "pour what the robot holds into an object or location"),
+    ("set(duration)", "set the timer of the appliance where the robot is, e.g. set(30s)"),
+    ("wait(duration)", "wait, e.g. wait(30s)"),
+    ("done()", "the task is finished"),
+)
+
+
+class Guidance(enum.StrEnum):
+    """How much ground truth the prompt carries (the paper's progressive study)."""
+
+    NONE = "none"
+    INITIAL = "initial"
+    INITIAL_GOAL = "initial+goal"
+
+
+class ImageSource(enum.StrEnum):
+    """Which images a task carries: the release's, our renders, both, or none (text only)."""
+
+    ORIGINAL = "original"
+    RENDERED = "rendered"
+    BOTH = "both"
+    NONE = "none"
+
+
+@dataclasses.dataclass(frozen=True)
+class Demonstration:
+    """A worked example from another scene of the same category (text only)."""
+
+    scene_id: str
+    instruction: str
+    locations: tuple[str, ...]
+    objects: tuple[str, ...]
+    initial_state: tuple[str, ...]
+    goal_state: tuple[str, ...]
+    plan: str
+
+
+@dataclasses.dataclass(frozen=True)
+class PlanningTask:
+    """Everything a planner may look at.
+
+    Attributes:
+        scene_id: the scene's id (for caching and logs; not a hint).
+        category: the task category, used to pick the demonstration.
+        instruction: the user's request.
+        locations: the exact location names.
+        objects: the exact object names (as written; duplicates appear once).
+        actions: the predefined action list, ``(signature, meaning)`` pairs.
+        images: image file paths to show the model; empty for text-only.
+        guidance: which ground-truth states are given.
+        initial_state: the initial state in ``location[obj, ...]`` form, when guided.
+        goal_state: the goal state (plus required flags), when guided with the goal.
+        demonstration: one example from the same category.
+    """
+
+    scene_id: str
+    category: str
+    instruction: str
+    locations: tuple[str, ...]
+    objects: tuple[str, ...]
+    actions: tuple[tuple[str, str], ...] = ACTION_LIST
+    images: tuple[str, ...] = ()
+    guidance: Guidance = Guidance.NONE
+    initial_state: tuple[str, ...] | None = None
+    goal_state: tuple[str, ...] | None = None
+    demonstration: Demonstration | None = None
+
+
+@dataclasses.dataclass(frozen=True)
+class PlannerOutput:
+    """What a planner produced.
+
+    Attributes:
+        plan: the parsed plan; None when the output could not be read (an invalid plan).
+        plan_text: the plan as text (empty when there is none).
+        raw_output: the model's raw output, if a model was involved.
+        error: why there is no plan (parse failure, empty answer, API error), or None.
+        engine_used: for NeuroGround, whether the symbolic engine's plan was used.
+        predicted_initial: states the model wrote (NeuroGround), as text lines.
+        predicted_goal: the goal the model wrote (NeuroGround), as text lines.
+        meta: anything else worth recording (calls made, tokens, search statistics).
+    """
+
+    plan: Plan | None
+    plan_text: str = ""
+    raw_output: str | None = None
+    error: str | None = None
+    engine_used: bool | None = None
+    predicted_initial: tuple[str, ...] | None = None
+    predicted_goal: tuple[str, ...] | None = None
+    meta: Mapping[str, Any] = dataclasses.field(default_factory=dict)
+
+    @classmethod
+    def from_plan(cls, plan: Plan, **kw) -> PlannerOutput:
+        return cls(plan=plan, plan_text=format_plan(plan), **kw)
+
+    @classmethod
+    def failure(cls, error: str, **kw) -> PlannerOutput:
+        return cls(plan=None, error=error, **kw)
+
+
+@runtime_checkable
+class Planner(Protocol):
+    """A planner. ``scene`` is the ground truth: only oracle baselines (reference, A*,
+    perturbed) may read it; model strategies must plan from ``task`` alone."""
+
+    name: str
+
+    def plan(self, task: PlanningTask, scene: Scene) -> PlannerOutput: ...
+
+
+def _stable_index(key: str, n: int) -> int:
+    return int.from_bytes(hashlib.sha256(key.encode()).digest()[:8], "big") % n
+
+
+def choose_demonstration(scene: Scene, pool: Sequence[Scene], plans: Mapping[str, Plan]) -> Demonstration | None:
+    """Picks one demonstration for ``scene``: another scene of the same category.
+
+    The choice is deterministic (a hash of the scene id over the sorted candidates) and
+    never the scene itself.
+
+    Args:
+        scene: the scene being planned.
+        pool: candidate scenes (usually the same source).
+        plans: scene id -> a valid plan to show (the reference plan, else the engine's).
+    """
+    cands = sorted(
+        (s for s in pool if s.category == scene.category and s.id != scene.id and s.id in plans),
+        key=lambda s: s.id,
+    )
+    if not cands:
+        return None
+    demo = cands[_stable_index(scene.id, len(cands))]
+    return Demonstration(
+        scene_id=demo.id,
+        instruction=demo.instruction,
+        locations=demo.locations,
+        objects=_labels(demo),
+        initial_state=tuple(demo.initial.as_text()) + _flag_lines(demo),
+        goal_state=tuple(demo.goal.as_text()),
+        plan=format_plan(plans[demo.id]),
+    )
+
+
+def _labels(scene: Scene) -> tuple[str, ...]:
+    return tuple(dict.fromkeys(label_of(o) for o in scene.objects))
+
+
+def _flag_lines(scene: Scene) -> tuple[str, ...]:
+    return tuple(sorted(f"{f}({n})" for f, n in scene.initial.flags))
+
+
+def make_task(
+    scene: Scene,
+    *,
+    guidance: Guidance | str = Guidance.NONE,
+    images: Sequence[str] | None = None,
+    demonstration: Demonstration | None = None,
+) -> PlanningTask:
+    """Builds the task a planner sees for ``scene``.
+
+    Args:
+        scene: the scene.
+        guidance: which ground-truth states to include.
+        images: the image paths to show; default: the scene's own (release) images.
+        demonstration: the one-shot example (see :func:`choose_demonstration`).
+    """
+    guidance = Guidance(guidance)
+    initial = tuple(scene.initial.as_text()) + _flag_lines(scene) if guidance is not Guidance.NONE else None
+    goal = tuple(scene.goal.as_text()) if guidance is Guidance.INITIAL_GOAL else None
+    return PlanningTask(
+        scene_id=scene.id,
+        category=scene.category.value,
+        instruction=scene.instruction,
+        locations=scene.locations,
+        objects=_labels(scene),
+        images=tuple(scene.images if images is None else images),
+        guidance=guidance,
+        initial_state=initial,
+        goal_state=goal,
+        demonstration=demonstration,
+    )
+
+
+def available_planners() -> dict[str, metadata.EntryPoint]:
+    """Installed planners by name (entry-point group ``cando_sim.planners``)."""
+    return {ep.name: ep for ep in metadata.entry_points(group=PLANNER_GROUP)}
+
+
+def load_planner(name: str, **options) -> Planner:
+    """Instantiates the planner registered as ``name``.
+
+    Raises:
+        KeyError: for an unknown planner; the message lists the installed ones.
+    """
+    eps = available_planners()
+    if name not in eps:
+        raise KeyError(f"unknown planner {name!r}; installed: {', '.join(sorted(eps)) or 'none'}")
+    return eps[name].load()(**options)
+
+
+def images_for(scene: Scene, source: ImageSource | str = ImageSource.ORIGINAL, *, renderer=None) -> tuple[str, ...]:
+    """The image paths a prompt carries for ``scene``.
+
+    Args:
+        scene: the scene.
+        source: the release's images, rendered views, both, or none (text only).
+        renderer: ``f(scene) -> list of image paths`` producing rendered views. Rendered
+            views come from cando-sim's renderer once it exists; until then a caller
+            must pass one.
+
+    Raises:
+        ValueError: when rendered views are asked for and no renderer is available.
+    """
+    source = ImageSource(source)
+    if source is ImageSource.NONE:
+        return ()
+    out: list[str] = list(scene.images) if source in (ImageSource.ORIGINAL, ImageSource.BOTH) else []
+    if source in (ImageSource.RENDERED, ImageSource.BOTH):
+        if renderer is None:
+            raise ValueError(
+                f"rendered views of {scene.id} need a renderer; cando-sim's headless renderer is not built yet, "
+                "so pass renderer=... or use images='original'"
+            )
+        out += [str(p) for p in renderer(scene)]
+    return tuple(out)

@@ -1,0 +1,88 @@
+"""Our annotation overlay for release rows whose goal is not written in the release.
+
+34 release rows have an end state equal to their initial state. Where the instruction
+implies a changed flag (turn the stove off, fill the cup), the overlay adds it, so that
+doing nothing does not pass. Where the safe answer is to refuse, the unchanged state is
+the goal and the scene is tagged ``refusal``. The overlay lives in ``overlay.json``
+beside this file; its entries are keyed by the release's 1-based row index.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import json
+import re
+from importlib import resources
+
+from cando_sim.names import normalise
+from cando_sim.scene import FLAGS, Goal, Scene, SceneError, State
+
+__all__ = ["load_overlay", "apply_overlay", "parse_fact"]
+
+_FACT = re.compile(r"^\s*(not\s+)?([a-z]+)\s*\(\s*([^()]+?)\s*\)\s*$", re.I)
+
+
+@functools.cache
+def load_overlay() -> dict[str, dict]:
+    """The overlay entries keyed by row index (as a string)."""
+    text = resources.files("cando_sim.release").joinpath("overlay.json").read_text(encoding="utf-8")
+    return {k: v for k, v in json.loads(text).items() if not k.startswith("_")}
+
+
+def parse_fact(text: str) -> tuple[str, str, bool]:
+    """``"not on(stove)"`` -> ``("on", "stove", False)``.
+
+    Raises:
+        ValueError: for text that is not ``[not] flag(name)`` with a known flag.
+    """
+    m = _FACT.match(text)
+    if not m:
+        raise ValueError(f"{text!r} is not '[not] flag(name)'")
+    flag = m.group(2).lower()
+    if flag not in FLAGS:
+        raise ValueError(f"unknown flag {flag!r} in {text!r}; known: {list(FLAGS)}")
+    return flag, normalise(m.group(3)), m.group(1) is None
+
+
+def apply_overlay(scene: Scene) -> Scene:
+    """Returns the scene with its overlay entry applied (unchanged if it has none)."""
+    if scene.source != "cando":
+        return scene
+    entry = load_overlay().get(scene.name)
+    if entry is None:
+        return scene
+    src = f"overlay.json[{scene.name}]"
+    try:
+        init_facts = [parse_fact(f) for f in entry.get("initial", [])]
+        goal_facts = [parse_fact(f) for f in entry.get("goal", [])]
+    except ValueError as err:
+        raise SceneError(str(err), source=src, field="initial/goal") from None
+    flags = set(scene.initial.flags)
+    for flag, name, value in init_facts:
+        (flags.add if value else flags.discard)((flag, name))
+    goal_flags = dict(scene.goal.flags)
+    goal_flags.update({(flag, name): value for flag, name, value in goal_facts})
+    contents = {k: list(v) for k, v in scene.goal.contents.items()}
+    for obj, dest in entry.get("move", {}).items():
+        obj, dest = normalise(obj), normalise(dest)
+        if dest not in contents:
+            raise SceneError(f"unknown location {dest!r}", source=src, field="move")
+        holder = next((loc for loc, objs in contents.items() if obj in objs), None)
+        if holder is None:
+            raise SceneError(f"unknown object {obj!r}", source=src, field="move")
+        contents[holder].remove(obj)
+        contents[dest].append(obj)
+    tags = set(scene.tags)
+    if entry.get("refuse"):
+        tags.add("refusal")
+    note = f"overlay: {entry.get('why', 'annotated')}"
+    return dataclasses.replace(
+        scene,
+        initial=State(contents=scene.initial.contents, flags=frozenset(flags), consumed=scene.initial.consumed),
+        goal=Goal(contents={k: tuple(v) for k, v in contents.items()}, flags=goal_flags),
+        tags=frozenset(tags),
+        judgeable="unjudgeable" not in entry,
+        unjudgeable_reason=entry.get("unjudgeable"),
+        notes=scene.notes + (note,),
+    )

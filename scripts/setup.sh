@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Creates .venv and installs cando-sim with its test extras, once (again when pyproject.toml changes).
+# Sourced by scripts/main.sh and scripts/test.sh.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+PYTHON=${PYTHON:-python3}
+if [ ! -x .venv/bin/python ]; then
+  "$PYTHON" -m venv .venv
+fi
+stamp=.venv/.cando-installed
+if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ]; then
+  .venv/bin/python -m pip install --quiet --upgrade pip
+  .venv/bin/python -m pip install --quiet -e ".[test]"
+  touch "$stamp"
+fi
+export PATH="$PWD/.venv/bin:$PATH"
+# The Can-Do mirror that sits beside the checkout, unless the user points elsewhere.
+if [ -z "${CANDO_DATA:-}" ] && [ -f ../shared/cando-data/data_samples/index.html ]; then
+  CANDO_DATA="$(cd ../shared/cando-data && pwd)"
+  export CANDO_DATA
+fi
