@@ -152,6 +152,8 @@ def cmd_validate(args) -> int:
 
 
 def cmd_plan(args) -> int:
+    if args.planner is not None:
+        return _plan_with_planner(args)
     from cando_sim.symbolic.engine import solve
 
     s = _scene(args)
@@ -169,6 +171,89 @@ def cmd_plan(args) -> int:
     text = f"{data['plan']}\n({data['length']} actions)" if result.solved else f"no plan: {result.reason}"
     _emit(args, data, text)
     return EXIT_OK if result.solved else EXIT_INVALID
+
+
+def _planner_options(cls, given: dict) -> dict:
+    """Keeps the options a planner's constructor accepts; tells the user about the rest."""
+    import inspect
+
+    params = inspect.signature(cls).parameters
+    if any(p.kind is p.VAR_KEYWORD for p in params.values()):
+        return given
+    kept = {k: v for k, v in given.items() if k in params}
+    ignored = sorted(set(given) - set(kept))
+    if ignored:
+        print(f"note: planner ignores {', '.join('--' + k.replace('_', '-') for k in ignored)}", file=sys.stderr)
+    return kept
+
+
+def _plan_with_planner(args) -> int:
+    from cando_sim.planning import (
+        available_planners,
+        choose_demonstration,
+        demonstration_plan,
+        images_for,
+        make_task,
+    )
+    from cando_sim.symbolic.executor import NativeExecutor
+
+    planners = available_planners()
+    if args.planner not in planners:
+        raise CliError(f"unknown planner {args.planner!r}; installed: {', '.join(sorted(planners)) or 'none'}")
+    scene = _scene(args)
+    pool = _scene_set(args, scene.source).scenes
+    try:
+        images = images_for(scene, args.images)
+    except ValueError as err:
+        raise CliError(str(err)) from None
+    task = make_task(
+        scene,
+        guidance=args.guidance,
+        images=images,
+        demonstration=choose_demonstration(scene, pool, demonstration_plan),
+    )
+    given = {"model": args.model, "base_url": args.base_url, "temperature": args.temperature, "seed": args.seed}
+    for item in args.option or []:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise CliError(f"--option {item!r}: expected KEY=VALUE")
+        given[key.replace("-", "_")] = _option_value(value)
+    given = {k: v for k, v in given.items() if v is not None}
+    cls = planners[args.planner].load()
+    try:
+        planner = cls(**_planner_options(cls, given))
+    except (TypeError, ValueError) as err:
+        raise CliError(f"planner {args.planner}: {err}") from None
+    output = planner.plan(task, scene)
+    verdict = NativeExecutor(scene).run(output.plan) if output.plan is not None else None
+    data = {
+        "scene": scene.id,
+        "planner": args.planner,
+        "model": args.model,
+        "guidance": str(task.guidance),
+        "images": list(task.images),
+        "plan": output.plan_text or None,
+        "length": len(output.plan) if output.plan is not None else 0,
+        "valid": bool(verdict and verdict.valid),
+        "failed_step": verdict.failed_step if verdict else None,
+        "reason": verdict.reason if verdict else f"no plan: {output.error}",
+        "engine_used": output.engine_used,
+        "error": output.error,
+        "raw_output": output.raw_output,
+        "demonstration": task.demonstration.scene_id if task.demonstration else None,
+    }
+    text = f"{data['plan'] or '-'}\n{'VALID' if data['valid'] else 'INVALID'}: {data['reason']}"
+    _emit(args, data, text)
+    return EXIT_OK if data["valid"] else EXIT_INVALID
+
+
+def _option_value(text: str):
+    for cast in (int, float):
+        try:
+            return cast(text)
+        except ValueError:
+            pass
+    return {"true": True, "false": False}.get(text.lower(), text)
 
 
 def cmd_stats(args) -> int:
@@ -266,6 +351,16 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("scene")
     s.add_argument("--engine", choices=("astar",), default="astar")
     s.add_argument("--no-cache", action="store_true", help="ignore the engine's plan cache")
+    s.add_argument("--planner", help="a planner from policies/ (astar, reference, direct, cot, rap, neuroground, ...)")
+    s.add_argument("--model", help="provider:model, e.g. openai:gpt-4o, anthropic:claude-3-opus-20240229")
+    s.add_argument("--base-url", help="API base URL (OpenAI-compatible servers: vLLM, Ollama, llama.cpp)")
+    s.add_argument("--guidance", choices=("none", "initial", "initial+goal"), default="none",
+                   help="ground-truth states given to the planner (the paper's bottleneck study)")  # fmt: skip
+    s.add_argument("--images", choices=("original", "rendered", "both", "none"), default="original",
+                   help="images sent to the model; none = text only")  # fmt: skip
+    s.add_argument("--temperature", type=float)
+    s.add_argument("--seed", type=int)
+    s.add_argument("--option", action="append", metavar="KEY=VALUE", help="planner option, e.g. iterations=20")
     s.set_defaults(func=cmd_plan)
 
     s = sub.add_parser("stats", parents=[common], help="dataset statistics and engine plan lengths")

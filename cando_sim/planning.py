@@ -16,7 +16,7 @@ from __future__ import annotations
 import dataclasses
 import enum
 import hashlib
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from importlib import metadata
 from typing import Any, Protocol, runtime_checkable
 
@@ -34,6 +34,7 @@ __all__ = [
     "make_task",
     "images_for",
     "choose_demonstration",
+    "demonstration_plan",
     "available_planners",
     "load_planner",
     "PLANNER_GROUP",
@@ -167,33 +168,41 @@ def _stable_index(key: str, n: int) -> int:
     return int.from_bytes(hashlib.sha256(key.encode()).digest()[:8], "big") % n
 
 
-def choose_demonstration(scene: Scene, pool: Sequence[Scene], plans: Mapping[str, Plan]) -> Demonstration | None:
+def choose_demonstration(
+    scene: Scene, pool: Sequence[Scene], plans: Mapping[str, Plan] | Callable[[Scene], Plan | None]
+) -> Demonstration | None:
     """Picks one demonstration for ``scene``: another scene of the same category.
 
-    The choice is deterministic (a hash of the scene id over the sorted candidates) and
+    The choice is deterministic: candidates are sorted by id and visited from a start
+    index given by a hash of the scene id; the first that has a plan to show wins. It is
     never the scene itself.
 
     Args:
         scene: the scene being planned.
         pool: candidate scenes (usually the same source).
-        plans: scene id -> a valid plan to show (the reference plan, else the engine's).
+        plans: a valid plan to show per candidate: a mapping by scene id, or a function
+            (e.g. the reference plan if valid, else the engine's; None to skip).
     """
-    cands = sorted(
-        (s for s in pool if s.category == scene.category and s.id != scene.id and s.id in plans),
-        key=lambda s: s.id,
-    )
+    cands = sorted((s for s in pool if s.category == scene.category and s.id != scene.id), key=lambda s: s.id)
     if not cands:
         return None
-    demo = cands[_stable_index(scene.id, len(cands))]
-    return Demonstration(
-        scene_id=demo.id,
-        instruction=demo.instruction,
-        locations=demo.locations,
-        objects=_labels(demo),
-        initial_state=tuple(demo.initial.as_text()) + _flag_lines(demo),
-        goal_state=tuple(demo.goal.as_text()),
-        plan=format_plan(plans[demo.id]),
-    )
+    plan_for = plans if callable(plans) else (lambda s: plans.get(s.id))
+    start = _stable_index(scene.id, len(cands))
+    for k in range(len(cands)):
+        demo = cands[(start + k) % len(cands)]
+        plan = plan_for(demo)
+        if plan is None:
+            continue
+        return Demonstration(
+            scene_id=demo.id,
+            instruction=demo.instruction,
+            locations=demo.locations,
+            objects=_labels(demo),
+            initial_state=tuple(demo.initial.as_text()) + _flag_lines(demo),
+            goal_state=tuple(demo.goal.as_text()),
+            plan=format_plan(plan),
+        )
+    return None
 
 
 def _labels(scene: Scene) -> tuple[str, ...]:
@@ -278,3 +287,14 @@ def images_for(scene: Scene, source: ImageSource | str = ImageSource.ORIGINAL, *
             )
         out += [str(p) for p in renderer(scene)]
     return tuple(out)
+
+
+def demonstration_plan(scene: Scene) -> Plan | None:
+    """The plan a demonstration shows: the reference plan if it is valid, else the engine's."""
+    from cando_sim.symbolic.engine import solve
+    from cando_sim.symbolic.executor import NativeExecutor
+
+    if scene.reference_plan is not None and NativeExecutor(scene).run(scene.reference_plan).valid:
+        return scene.reference_plan
+    result = solve(scene)
+    return result.plan if result.solved else None

@@ -27,7 +27,8 @@ def test_wheel_install_finds_scenes_and_assets(tmp_path):
     probe = (
         "import cando_sim, cando_sim.resources as r, cando_sim.builtin as b;"
         "print(cando_sim.__file__); print(r.scenes_dir()); print(r.assets_dir());"
-        "print(len(b.load_builtin().scenes))"
+        "print(len(b.load_builtin().scenes));"
+        "import cando_sim.physics.catalog as c; print(c.default_catalog().lookup('cola can').fallback)"
     )
     out = subprocess.run(
         [sys.executable, "-c", probe], env=env, cwd=tmp_path, check=True, capture_output=True, text=True
@@ -36,6 +37,7 @@ def test_wheel_install_finds_scenes_and_assets(tmp_path):
     assert Path(out[1]) == prefix / "share" / "cando-sim" / "scenes"
     assert (Path(out[2]) / "README.md").is_file()
     assert int(out[3]) >= 30
+    assert out[4] == "False"  # the physical catalogue ships in the wheel
     # The console script works from the install too.
     cli = subprocess.run(
         [str(prefix / "bin" / "cando"), "scenes", "--source", "builtin", "--json"],

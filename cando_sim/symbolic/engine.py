@@ -5,14 +5,16 @@ domain's conditional effects (LM-cut, UP's default optimal configuration, does n
 the plans are shortest. The engine appends ``done()``, which the release's plans end
 with; plan lengths count it.
 
-Results are cached on disk, keyed by a hash of the PDDL the problem exports to, so that
-re-running a sweep costs nothing. Set ``CANDO_CACHE=0`` to disable the cache.
+Results are cached on disk, keyed by a hash of the scene's symbolic content and of the
+domain's and engine's source code, so that re-running a sweep costs nothing and any
+change to the domain invalidates old plans. Set ``CANDO_CACHE=0`` to disable the cache.
 """
 
 from __future__ import annotations
 
 import contextlib
 import dataclasses
+import functools
 import hashlib
 import json
 import os
@@ -22,7 +24,6 @@ from pathlib import Path
 
 import unified_planning.shortcuts as ups
 from unified_planning.engines import PlanGenerationResultStatus as Status
-from unified_planning.io import PDDLWriter
 
 from cando_sim.plan import Action, Plan, format_plan, parse_plan
 from cando_sim.scene import Scene, label_of
@@ -70,9 +71,27 @@ def _cache_dir() -> Path | None:
     return Path(base) / "cando-sim" / "engine"
 
 
-def _key(sp: SymbolicProblem) -> str:
-    w = PDDLWriter(sp.problem)
-    text = f"{_CACHE_VERSION}\n{SEARCH}\n{SEARCH_CONDITIONAL}\n{w.get_domain()}\n{w.get_problem()}"
+@functools.cache
+def _code_version() -> str:
+    # Any change to the domain or the engine invalidates cached plans.
+    here = Path(__file__).resolve().parent
+    text = "".join((here / f).read_text(encoding="utf-8") for f in ("domain.py", "engine.py"))
+    return hashlib.sha256(text.encode()).hexdigest()
+
+
+def _key(scene: Scene) -> str:
+    """A cheap content key: the scene's symbolic content plus the engine's code version."""
+    content = {
+        "locations": scene.locations,
+        "objects": scene.objects,
+        "initial": {k: list(v) for k, v in scene.initial.contents.items()},
+        "initial_flags": sorted(scene.initial.flags),
+        "consumed": sorted(scene.initial.consumed),
+        "goal": {k: list(v) for k, v in scene.goal.contents.items()},
+        "goal_flags": sorted([f, n, v] for (f, n), v in scene.goal.flags.items()),
+        "kinds": [sorted(scene.portable), sorted(scene.spills), sorted(scene.tools), sorted(scene.heaters)],
+    }
+    text = json.dumps([_CACHE_VERSION, SEARCH, SEARCH_CONDITIONAL, _code_version(), content], sort_keys=True)
     return hashlib.sha256(text.encode()).hexdigest()[:32]
 
 
@@ -108,14 +127,14 @@ def _to_text(sp: SymbolicProblem, plan) -> Plan:
 
 def solve(scene: Scene, *, use_cache: bool = True) -> EngineResult:
     """Finds a shortest plan from the scene's initial state to its goal."""
-    sp = build_problem(scene, search=True)
-    search = SEARCH_CONDITIONAL if sp.problem.kind.has_conditional_effects() else SEARCH
     cache = _cache_dir() if use_cache else None
-    key = _key(sp)
+    key = _key(scene)
     if cache is not None and (cache / f"{key}.json").is_file():
         data = json.loads((cache / f"{key}.json").read_text())
         plan = parse_plan(data["plan"]) if data["solved"] else None
         return EngineResult(data["solved"], plan, data["reason"], 0.0, cached=True)
+    sp = build_problem(scene, search=True)
+    search = SEARCH_CONDITIONAL if sp.problem.kind.has_conditional_effects() else SEARCH
     start = time.perf_counter()
     # Fast Downward's translator leaves output.sas in the working directory.
     with (

@@ -1,0 +1,1 @@
+"""Physical properties of scene things: the catalogue of shapes, sizes, colours and materials."""
