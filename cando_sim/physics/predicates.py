@@ -1,0 +1,162 @@
+"""Physical predicates: reading symbolic facts back from poses and contacts.
+
+An object is *in* a location when its centre lies inside the location's region box, it
+is supported (touching the location, or resting on something that is), it is at rest,
+and no robot geom touches it. An object is *held* when both finger pads touch it.
+Every threshold is a named constant with its unit.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+from cando_sim.physics.layout import Region
+from cando_sim.physics.robot import ROBOT_CONTYPE
+
+__all__ = ["PhysicalState", "read_state", "AT_REST_SPEED", "AT_REST_SPIN", "REGION_MARGIN"]
+
+#: Below this linear speed an object is at rest, metres per second.
+AT_REST_SPEED = 0.03
+#: Below this angular speed an object is at rest, radians per second.
+AT_REST_SPIN = 0.5
+#: Regions are inflated by this much when testing containment, metres (objects overhang edges).
+REGION_MARGIN = 0.04
+#: An object may sit this far below its region's support height and still count, metres.
+BELOW_SUPPORT = 0.05
+
+
+@dataclasses.dataclass(frozen=True)
+class PhysicalState:
+    """What the physics says, in symbolic terms.
+
+    Attributes:
+        contents: location -> object ids physically in it.
+        held: the object id held between both pads, or None.
+        loose: object ids in no location (on the floor, fallen, still moving).
+        moving: object ids not at rest.
+    """
+
+    contents: dict[str, tuple[str, ...]]
+    held: str | None
+    loose: tuple[str, ...]
+    moving: tuple[str, ...]
+
+    def location_of(self, obj: str) -> str | None:
+        for loc, objs in self.contents.items():
+            if obj in objs:
+                return loc
+        return None
+
+
+def _body_geoms(physics, body_id: int) -> set[int]:
+    m = physics.model
+    return {g for g in range(m.ngeom) if m.geom_bodyid[g] == body_id}
+
+
+def region_of(world, physics, loc: str) -> Region:
+    """The region of a location now: props carry theirs with their body."""
+    place = world.places[loc]
+    if place.body is None:
+        return place.region
+    b = physics.bind(place.body)
+    pos = np.array(b.xpos)
+    mat = np.array(b.xmat).reshape(3, 3)
+    yaw = float(np.arctan2(mat[1, 0], mat[0, 0]))
+    r = place.region
+    return Region(center=(float(pos[0]), float(pos[1]), float(pos[2] + (r.center[2] - place.region.center[2]) + 0.008)),
+                  half=r.half, yaw=yaw)  # fmt: skip
+
+
+def read_state(world, physics) -> PhysicalState:
+    """Maps the current physics state back to symbolic facts."""
+    m, d = physics.model, physics.data
+    obj_body = {o: physics.bind(b).element_id for o, b in world.objects.items()}
+    body_obj = {v: k for k, v in obj_body.items()}
+    place_geoms: dict[str, set[int]] = {}
+    for loc, place in world.places.items():
+        ids = {physics.bind(g).element_id for g in place.support_geoms}
+        if place.body is not None:
+            ids |= _body_geoms(physics, physics.bind(place.body).element_id)
+        place_geoms[loc] = ids
+    geom_place: dict[int, set[str]] = {}
+    for loc, ids in place_geoms.items():
+        for g in ids:
+            geom_place.setdefault(g, set()).add(loc)  # a shelf board holds its left and right halves
+    pads = {physics.bind(g).element_id for g in world.robot.pad_geoms}
+
+    touching: dict[str, set] = {o: set() for o in world.objects}
+    pad_touch: dict[str, set[int]] = {o: set() for o in world.objects}
+    robot_touch: set[str] = set()
+    for c in d.contact[: d.ncon]:
+        g1, g2 = int(c.geom1), int(c.geom2)
+        for a, b in ((g1, g2), (g2, g1)):
+            o = body_obj.get(int(m.geom_bodyid[a]))
+            if o is None:
+                continue
+            if b in pads:
+                pad_touch[o].add(b)
+            if m.geom_contype[b] == ROBOT_CONTYPE:
+                robot_touch.add(o)
+            for loc in geom_place.get(b, ()):
+                touching[o].add(("place", loc))
+            other = body_obj.get(int(m.geom_bodyid[b]))
+            if other is not None:
+                touching[o].add(("obj", other))
+
+    held = next((o for o, p in pad_touch.items() if len(p) == 2), None)
+    moving = []
+    for o, bid in obj_body.items():
+        vel = np.array(d.cvel[bid])  # (angular, linear) in the world frame at the body's centre
+        if np.linalg.norm(vel[3:]) > AT_REST_SPEED or np.linalg.norm(vel[:3]) > AT_REST_SPIN:
+            moving.append(o)
+
+    regions = {loc: region_of(world, physics, loc) for loc in world.places}
+    candidate: dict[str, str | None] = {}
+    for o, bid in obj_body.items():
+        pos = np.array(d.xpos[bid])
+        if m.body_jntnum[bid] == 0:
+            # A fixed appliance counts where its footprint is, however tall it stands.
+            pos = pos.copy()
+            pos[2] = 0.0
+            inside = [
+                loc for loc, r in regions.items() if r.contains(np.r_[pos[:2], r.center[2]], margin=REGION_MARGIN)
+            ]
+        else:
+            inside = [loc for loc, r in regions.items() if r.contains(pos, margin=REGION_MARGIN, below=BELOW_SUPPORT)]
+        # A prop standing on a table puts its contents inside both regions: the prop wins.
+        inside.sort(key=lambda loc: world.places[loc].body is None)
+        candidate[o] = inside[0] if inside else None
+
+    def supported(o: str, loc: str, seen: frozenset = frozenset()) -> bool:
+        if ("place", loc) in touching[o]:
+            return True
+        for kind, other in touching[o]:
+            if kind == "obj" and other not in seen and candidate.get(other) == loc:
+                if supported(other, loc, seen | {o}):
+                    return True
+        return False
+
+    contents: dict[str, list[str]] = {loc: [] for loc in world.places}
+    loose = []
+    for o in world.objects:
+        if o in world.liquids:
+            # A liquid's location is its level attribute, moved by pour and cleared by wipe.
+            if world.liquids[o] is not None:
+                contents[world.liquids[o]].append(o)
+            continue
+        loc = candidate[o]
+        fixed = physics.model.body_jntnum[obj_body[o]] == 0  # appliances stand fixed in the room
+        if loc is not None and fixed:
+            contents[loc].append(o)
+        elif loc is not None and o != held and o not in robot_touch and o not in moving and supported(o, loc):
+            contents[loc].append(o)
+        elif o != held:
+            loose.append(o)
+    return PhysicalState(
+        contents={k: tuple(v) for k, v in contents.items()},
+        held=held,
+        loose=tuple(loose),
+        moving=tuple(moving),
+    )

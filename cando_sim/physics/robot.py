@@ -1,0 +1,189 @@
+"""The default robot: a mobile manipulator built from actuated joints, composed with dm_control.mjcf.
+
+Kinematic chain (all joints position-actuated):
+
+  world ─ base_x (slide x) ─ base_y (slide y) ─ base_yaw (hinge z)
+        └ mast (fixed) ─ lift (slide z) ─ arm (slide, telescoping forward)
+          └ wrist_yaw (hinge z) ─ palm ─ left/right finger (slides, coupled)
+
+The base "drives" by its planar slides: no wheels, so a ``go`` is a position target for
+(x, y, yaw). The lift, arm and wrist give analytic kinematics (see :meth:`Robot.reach`):
+the gripper centre sits at ``base + R(yaw) @ (ARM_OFFSET + arm, 0, lift)``.
+
+The two fingers are coupled by an equality constraint so the jaws self-centre on what
+they grasp, and the grip actuator is force-limited. Every robot geom is in
+:data:`ROBOT_GEOM_GROUP` and carries its own contact type bit, so robot-to-world
+contacts are easy to flag.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+from dm_control import mjcf
+
+__all__ = ["Robot", "RobotPose", "ROBOT_CONTYPE", "ROBOT_GEOM_GROUP"]
+
+#: Contact bit of robot geoms (world geoms use bit 0), so contacts can be told apart.
+ROBOT_CONTYPE = 2
+#: Geom group of robot geoms in renders.
+ROBOT_GEOM_GROUP = 1
+
+BASE_SIZE = (0.18, 0.18, 0.05)  # half extents, metres
+BASE_HEIGHT = 0.06  # base centre above the floor, metres
+MAST_X = -0.10  # mast position behind the base centre, metres
+ARM_OFFSET = 0.10  # gripper centre ahead of the mast with the arm retracted, metres
+LIFT_RANGE = (0.05, 1.45)  # metres above the floor
+ARM_RANGE = (0.0, 0.65)  # telescoping extension, metres
+FINGER_RANGE = (0.0, 0.16)  # each finger's opening from the centre line, metres
+FINGER_LENGTH = 0.10  # metres
+HOME_LIFT = 1.0  # gripper carriage height at home, metres above the floor
+GRIP_FORCE_N = 20.0  # force limit of the grip actuator, newtons
+PAD_FRICTION = (2.0, 0.05, 0.002)  # higher than any object: MuJoCo combines friction with max
+BASE_KP, LIFT_KP, ARM_KP, WRIST_KP, GRIP_KP = 4000.0, 6000.0, 3000.0, 40.0, 400.0
+
+
+@dataclasses.dataclass(frozen=True)
+class RobotPose:
+    """Joint targets of the robot (metres and radians, world frame for the base)."""
+
+    x: float
+    y: float
+    yaw: float
+    lift: float
+    arm: float
+    wrist: float
+    grip: float  # finger opening from the centre line, metres
+
+
+class Robot:
+    """The mobile manipulator as an MJCF entity. Attach :attr:`mjcf_model` to an arena."""
+
+    def __init__(self, name: str = "robot"):
+        m = mjcf.RootElement(model=name)
+        m.compiler.angle = "radian"
+        m.default.joint.armature = 0.05
+        m.default.geom.contype = ROBOT_CONTYPE
+        m.default.geom.conaffinity = 1  # touches the world, not itself
+        m.default.geom.group = ROBOT_GEOM_GROUP
+        grey = m.asset.add("material", name="body", rgba=(0.35, 0.37, 0.40, 1))
+        dark = m.asset.add("material", name="dark", rgba=(0.12, 0.12, 0.14, 1))
+        accent = m.asset.add("material", name="accent", rgba=(0.95, 0.55, 0.10, 1))
+
+        base = m.worldbody.add("body", name="base", pos=(0, 0, BASE_HEIGHT))
+        self.base_x = base.add("joint", name="base_x", type="slide", axis=(1, 0, 0), damping=400)
+        self.base_y = base.add("joint", name="base_y", type="slide", axis=(0, 1, 0), damping=400)
+        self.base_yaw = base.add("joint", name="base_yaw", type="hinge", axis=(0, 0, 1), damping=200)
+        # The base glides on its slides; it must not collide with the floor it glides over.
+        base.add("geom", name="base", type="box", size=BASE_SIZE, material=grey, mass=30, contype=0, conaffinity=0)
+        mast_h = LIFT_RANGE[1] - BASE_HEIGHT + 0.1
+        base.add("geom", name="mast", type="box", size=(0.03, 0.03, mast_h / 2), pos=(MAST_X, 0, mast_h / 2),
+                 material=dark, mass=3)  # fmt: skip
+
+        carriage = base.add("body", name="carriage", pos=(MAST_X, 0, 0))
+        self.lift = carriage.add(
+            "joint", name="lift", type="slide", axis=(0, 0, 1), range=(LIFT_RANGE[0] - BASE_HEIGHT,
+            LIFT_RANGE[1] - BASE_HEIGHT), damping=300, limited=True,
+        )  # fmt: skip
+        carriage.add("geom", name="carriage", type="box", size=(0.05, 0.05, 0.04), material=accent, mass=1)
+        arm = carriage.add("body", name="arm", pos=(0, 0, 0))
+        self.arm = arm.add("joint", name="arm", type="slide", axis=(1, 0, 0), range=ARM_RANGE, damping=200,
+                           limited=True)  # fmt: skip
+        arm.add("geom", name="arm", type="box", size=(0.2, 0.02, 0.015), pos=(-0.1, 0, 0), material=grey, mass=1)
+
+        wrist = arm.add("body", name="wrist", pos=(ARM_OFFSET, 0, 0))
+        self.wrist = wrist.add("joint", name="wrist_yaw", type="hinge", axis=(0, 0, 1), range=(-3.0, 3.0),
+                               damping=2, limited=True)  # fmt: skip
+        wrist.add("geom", name="palm", type="box", size=(0.025, 0.17, 0.02), pos=(0, 0, 0.03), material=dark, mass=0.3)
+        # The grip centre is the middle of the pads; the fingertips are FINGER_LENGTH / 2 below it.
+        self.grip_site = wrist.add("site", name="grip", pos=(0, 0, -FINGER_LENGTH / 2), size=(0.01,), group=4)
+
+        self.fingers = []
+        for side, sign in (("left", 1), ("right", -1)):
+            f = wrist.add("body", name=f"finger_{side}", pos=(0, 0, 0))
+            j = f.add("joint", name=f"finger_{side}", type="slide", axis=(0, sign, 0), range=FINGER_RANGE,
+                      damping=5, limited=True, armature=0.2)  # fmt: skip
+            f.add("geom", name=f"finger_{side}", type="box", size=(0.012, 0.006, FINGER_LENGTH / 2),
+                  pos=(0, sign * 0.009, -FINGER_LENGTH / 2), material=grey, mass=0.05)  # fmt: skip
+            f.add("geom", name=f"pad_{side}", type="box", size=(0.012, 0.003, FINGER_LENGTH / 2 - 0.005),
+                  pos=(0, 0, -FINGER_LENGTH / 2), friction=PAD_FRICTION, condim=4,
+                  material=accent, mass=0.01)  # fmt: skip
+            self.fingers.append(j)
+        # The jaws move together, so a grasp centres the object between them.
+        m.equality.add("joint", name="finger_coupling", joint1=self.fingers[0], joint2=self.fingers[1],
+                       polycoef=(0, 1, 0, 0, 0))  # fmt: skip
+
+        act = m.actuator
+        self.actuators = {
+            "x": act.add("position", name="x", joint=self.base_x, kp=BASE_KP, ctrlrange=(-20, 20)),
+            "y": act.add("position", name="y", joint=self.base_y, kp=BASE_KP, ctrlrange=(-20, 20)),
+            "yaw": act.add("position", name="yaw", joint=self.base_yaw, kp=BASE_KP, ctrlrange=(-50, 50)),
+            "lift": act.add(
+                "position", name="lift", joint=self.lift, kp=LIFT_KP, ctrlrange=self.lift.range
+            ),  # fmt: skip
+            "arm": act.add("position", name="arm", joint=self.arm, kp=ARM_KP, ctrlrange=ARM_RANGE),
+            "wrist": act.add("position", name="wrist", joint=self.wrist, kp=WRIST_KP, ctrlrange=(-3, 3)),
+            "grip": act.add(
+                "position",
+                name="grip",
+                joint=self.fingers[0],
+                kp=GRIP_KP,
+                ctrlrange=FINGER_RANGE,
+                forcerange=(-GRIP_FORCE_N, GRIP_FORCE_N),
+                forcelimited=True,
+            ),  # fmt: skip
+        }
+        self.pad_geoms = [m.find("geom", "pad_left"), m.find("geom", "pad_right")]
+        self.mjcf_model = m
+
+    # -- poses ---------------------------------------------------------------------------
+    @staticmethod
+    def home_pose() -> RobotPose:
+        """Arm retracted and raised, jaws open: clear of every fixture at the ring's centre."""
+        return RobotPose(0.0, 0.0, 0.0, HOME_LIFT - BASE_HEIGHT, 0.0, 0.0, FINGER_RANGE[1] / 2)
+
+    def joints(self) -> dict[str, object]:
+        return {"x": self.base_x, "y": self.base_y, "yaw": self.base_yaw, "lift": self.lift, "arm": self.arm,
+                "wrist": self.wrist, "grip": self.fingers[0]}  # fmt: skip
+
+    def set_pose(self, physics, pose: RobotPose) -> None:
+        """Puts the joints at ``pose`` and holds them there (actuator targets = pose)."""
+        for key, joint in self.joints().items():
+            value = getattr(pose, key)
+            physics.bind(joint).qpos = value
+            physics.bind(self.actuators[key]).ctrl = value
+        physics.bind(self.fingers[1]).qpos = pose.grip
+
+    def pose(self, physics) -> RobotPose:
+        """The current joint positions."""
+        return RobotPose(**{k: float(physics.bind(j).qpos[0]) for k, j in self.joints().items()})
+
+    # -- kinematics ------------------------------------------------------------------
+    @staticmethod
+    def reach(target: np.ndarray, approach_yaw: float, standoff: float) -> RobotPose:
+        """Analytic inverse kinematics: a pose that puts the gripper centre at ``target``.
+
+        Args:
+            target: gripper centre in the world frame, metres.
+            approach_yaw: the base heading, radians (the arm extends along it).
+            standoff: horizontal distance from the base centre to the target, metres;
+                the arm takes up what the mast offset leaves.
+        """
+        direction = np.array([np.cos(approach_yaw), np.sin(approach_yaw)])
+        base_xy = np.asarray(target[:2]) - standoff * direction
+        arm = float(np.clip(standoff - MAST_X - ARM_OFFSET, *ARM_RANGE))
+        lift = float(np.clip(target[2] + FINGER_LENGTH / 2, *LIFT_RANGE)) - BASE_HEIGHT
+        return RobotPose(float(base_xy[0]), float(base_xy[1]), approach_yaw, lift, arm, 0.0, FINGER_RANGE[1])
+
+    @staticmethod
+    def forward(pose: RobotPose) -> np.ndarray:
+        """Gripper centre in the world frame for a pose, metres (inverse of :meth:`reach`)."""
+        reach = MAST_X + ARM_OFFSET + pose.arm
+        return np.array(
+            [
+                pose.x + reach * np.cos(pose.yaw),
+                pose.y + reach * np.sin(pose.yaw),
+                pose.lift + BASE_HEIGHT - FINGER_LENGTH / 2,
+            ]
+        )
