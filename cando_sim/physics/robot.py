@@ -95,7 +95,11 @@ class Robot:
         wrist = arm.add("body", name="wrist", pos=(ARM_OFFSET, 0, 0))
         self.wrist = wrist.add("joint", name="wrist_yaw", type="hinge", axis=(0, 0, 1), range=(-3.0, 3.0),
                                damping=2, limited=True)  # fmt: skip
-        wrist.add("geom", name="palm", type="box", size=(0.025, 0.17, 0.02), pos=(0, 0, 0.03), material=dark, mass=0.3)
+        # A narrow palm that collides, and the wide finger rail as a visual only, so the hand
+        # fits into bowls and between neighbours.
+        wrist.add("geom", name="palm", type="box", size=(0.025, 0.03, 0.02), pos=(0, 0, 0.03), material=dark, mass=0.3)
+        wrist.add("geom", name="rail", type="box", size=(0.01, 0.17, 0.008), pos=(0, 0, 0.012), material=dark,
+                  contype=0, conaffinity=0, mass=0.05)  # fmt: skip
         # The grip centre is the middle of the pads; the fingertips are FINGER_LENGTH / 2 below it.
         self.grip_site = wrist.add("site", name="grip", pos=(0, 0, -FINGER_LENGTH / 2), size=(0.01,), group=4)
 
@@ -157,7 +161,7 @@ class Robot:
 
     def pose(self, physics) -> RobotPose:
         """The current joint positions."""
-        return RobotPose(**{k: float(physics.bind(j).qpos[0]) for k, j in self.joints().items()})
+        return RobotPose(**{k: float(np.ravel(physics.bind(j).qpos)[0]) for k, j in self.joints().items()})
 
     # -- kinematics ------------------------------------------------------------------
     @staticmethod

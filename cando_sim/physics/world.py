@@ -49,6 +49,8 @@ PATCH_HEIGHT = 0.05
 MIN_ROLL_FRICTION, MIN_TORSION_FRICTION = 0.01, 0.03
 #: Shelf fixtures (a fridge): height of the lowest shelf and the spacing between shelves, metres.
 SHELF_BOTTOM, SHELF_SPACING = 0.25, 0.24
+#: Room the open jaws need beside an object in a bin, metres.
+JAW_CLEARANCE = 0.06
 #: Height of the hand-over table in front of the user, metres.
 HANDOVER_HEIGHT = 0.7
 WALL_THICKNESS = 0.05
@@ -78,6 +80,7 @@ class Place:
     body: object | None = None
     support_geoms: list = dataclasses.field(default_factory=list)
     parent: str | None = None
+    rim_z: float | None = None  # world height of walls the hand must clear to reach in, metres
 
 
 @dataclasses.dataclass
@@ -380,9 +383,12 @@ def _build_fixture(frame, loc: str, spec, kind: str, placement: Placement, fp: F
             frame.add("geom", name=f"{frame.name}_wall{k}", type="box", size=(sx, sy, rim / 2),
                       pos=(x, y, floor_z + rim / 2), rgba=rgba)  # fmt: skip
         top = floor_z + 0.01
-        region = _region_from_local(placement, (depth / 2 - REACH_DEPTH / 2 - wall, 0, top),
-                                    (REACH_DEPTH / 2 - wall, width / 2 - wall - 0.01, 0.5))  # fmt: skip
-        return Place(loc, kind, region, placement, support_geoms=[g])
+        # Contents keep clear of the walls by what the open jaws need beside them.
+        inset = wall + JAW_CLEARANCE
+        reach = max(REACH_DEPTH, 2 * inset + 0.1)
+        region = _region_from_local(placement, (depth / 2 - reach / 2, 0, top),
+                                    (reach / 2 - inset, width / 2 - inset, 0.5))  # fmt: skip
+        return Place(loc, kind, region, placement, support_geoms=[g], rim_z=floor_z + rim)
     # Surfaces and appliances: a solid block whose top holds the contents.
     height = min(height, 1.1)
     g = frame.add("geom", name=f"{frame.name}_top", type="box", size=(depth / 2, width / 2, height / 2),
