@@ -34,7 +34,7 @@ __all__ = ["Controller", "StepOutcome", "PrimitiveError"]
 #: Speed limits of the ramped targets: metres (or radians) per second.
 SPEED = {"x": 0.8, "y": 0.8, "yaw": 2.0, "lift": 0.5, "arm": 0.5, "wrist": 2.5, "grip": 0.1}
 #: A joint has arrived when within this of its target (metres or radians).
-ARRIVED = {"x": 0.008, "y": 0.008, "yaw": 0.005, "lift": 0.01, "arm": 0.004, "wrist": 0.02, "grip": 0.004}
+ARRIVED = {"x": 0.008, "y": 0.008, "yaw": 0.005, "lift": 0.01, "arm": 0.01, "wrist": 0.03, "grip": 0.004}
 #: Extra time allowed for a motion to converge after its ramp ends, seconds.
 SETTLE_TIMEOUT_S = 2.0
 #: Height of the arm while driving, metres above the floor.
@@ -145,15 +145,17 @@ class Controller:
         return place.body, None
 
     def _work_pose(self, target_xy: np.ndarray) -> tuple[float, float, float, float]:
-        """Base pose and arm extension that put the gripper above ``target_xy``."""
+        """Base pose and arm extension that put the gripper above ``target_xy``.
+
+        The robot faces the place square on (along its approach heading) and slides sideways
+        to line up with the target, so the arm enters shelves and bins straight, not across
+        their side walls.
+        """
         place = self.world.places[self.at]
-        ax, ay, _ = place.placement.approach if place.placement is not None else (0.0, 0.0, 0.0)
-        direction = np.asarray(target_xy) - np.array([ax, ay])
-        heading = math.atan2(direction[1], direction[0])
-        base = np.asarray(target_xy) - WORK_STANDOFF * np.array([math.cos(heading), math.sin(heading)])
+        heading = place.placement.approach[2] if place.placement is not None else 0.0
+        facing = np.array([math.cos(heading), math.sin(heading)])
+        base = np.asarray(target_xy) - WORK_STANDOFF * facing
         arm = WORK_STANDOFF - MAST_X - ARM_OFFSET
-        if not ARM_RANGE[0] <= arm <= ARM_RANGE[1]:
-            raise PrimitiveError("unreachable", f"arm extension {arm:.2f} m out of range")
         return float(base[0]), float(base[1]), heading, arm
 
     def _aim(self, target_xy) -> tuple[float, float]:
