@@ -275,6 +275,8 @@ def cmd_stats(args) -> int:
     if engine is not None:
         bar.close()
     data = stats.to_dict()
+    coverage = _catalogue_coverage(sset.scenes)
+    data["catalogue"] = coverage
     lines = [f"{stats.scenes} scenes", "", _table(sorted(stats.by_category.items()), ("category", "scenes")), ""]
     lines.append(_table(sorted(stats.by_aspect.items()), ("category/aspect", "scenes")))
     lines += ["", f"reference plans: {stats.reference_plans}, valid: {stats.reference_valid}"]
@@ -291,8 +293,28 @@ def cmd_stats(args) -> int:
             pct = 100 * n / total
             rows.append((b, n, f"{pct:.1f}", f"{PAPER_LENGTH_PERCENT[b]:.1f}", "#" * round(pct / 2)))
         lines += ["", _table(rows, ("length", "plans", "%", "paper %", ""))]
+    lines += ["", "physical catalogue coverage (names with an entry / resolved by a rule / fallback):"]
+    for role, cov in coverage.items():
+        lines.append(f"  {role}: {cov['explicit']} / {cov['derived']} / {len(cov['fallback'])}")
+        lines += [f"    fallback: {name}" for name in cov["fallback"]]
     _emit(args, data, "\n".join(lines))
     return EXIT_OK
+
+
+def _catalogue_coverage(scenes) -> dict:
+    """How the scenes' names resolve in the physical catalogue, per role."""
+    from cando_sim.physics.catalog import default_catalog
+    from cando_sim.scene import label_of
+
+    cat = default_catalog()
+    out = {}
+    for role, names in (
+        ("locations", {loc for s in scenes for loc in s.locations}),
+        ("objects", {label_of(o) for s in scenes for o in s.objects}),
+    ):
+        cov = cat.coverage(sorted(names))
+        out[role] = {"explicit": len(cov.explicit), "derived": len(cov.derived), "fallback": list(cov.fallback)}
+    return out
 
 
 def cmd_data_fetch(args) -> int:

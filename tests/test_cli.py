@@ -87,6 +87,9 @@ def test_stats_counts(cando):
     assert data["by_category"] == {"commonsense": 114, "physical": 236, "safety": 50}
     assert data["reference_plans"] == 58 and data["reference_valid"] == 55
     assert data["by_aspect"]["commonsense/spatial"] == 33
+    cov = data["catalogue"]
+    assert cov["objects"]["fallback"] == [] and cov["locations"]["fallback"] == []
+    assert cov["objects"]["explicit"] + cov["objects"]["derived"] >= 200
 
 
 def test_stats_with_engine_prints_the_paper_bins(cando):

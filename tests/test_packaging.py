@@ -18,7 +18,9 @@ def test_wheel_install_finds_scenes_and_assets(tmp_path):
     (wheel,) = wheels.glob("cando_sim-*.whl")
     prefix = tmp_path / "prefix"
     subprocess.run(
-        [sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--prefix", str(prefix), str(wheel)],
+        # --ignore-installed: never uninstall the editable install of the running environment.
+        [sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--ignore-installed", "--prefix", str(prefix),
+         str(wheel)],  # fmt: skip
         check=True,
     )
     (site,) = prefix.glob("lib/python*/site-packages")
