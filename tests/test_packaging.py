@@ -19,8 +19,18 @@ def test_wheel_install_finds_scenes_and_assets(tmp_path):
     prefix = tmp_path / "prefix"
     subprocess.run(
         # --ignore-installed: never uninstall the editable install of the running environment.
-        [sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "--ignore-installed", "--prefix", str(prefix),
-         str(wheel)],  # fmt: skip
+        [
+            sys.executable,
+            "-m",
+            "pip",
+            "install",
+            "--quiet",
+            "--no-deps",
+            "--ignore-installed",
+            "--prefix",
+            str(prefix),
+            str(wheel),
+        ],  # fmt: skip
         check=True,
     )
     (site,) = prefix.glob("lib/python*/site-packages")
