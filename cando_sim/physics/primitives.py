@@ -53,6 +53,10 @@ RELEASE_HEIGHT = 0.008
 LIFT_OFF = 0.12
 #: Radius of the open middle the robot drives through between places, metres.
 HUB_RADIUS = 0.3
+#: The wrist and arm stay this far above a grasped object's top, metres.
+ARM_CLEARANCE = 0.02
+#: Height of the hand above the wrist (palm and carriage), metres.
+HAND_HEIGHT = 0.06
 #: The fingertips pass this far above a bin's walls, metres.
 RIM_CLEARANCE = 0.03
 #: A descent that ends more than this above its target hit something, metres.
@@ -223,12 +227,18 @@ class Controller:
                                  f"{2 * FINGER_RANGE[1]:.2f} m")  # fmt: skip
         close_axis, width = min(fitting, key=lambda cw: abs(math.remainder(cw[0] - across, math.pi)))
         bottom = pos[2] - ex[2] / 2 if spec is not None else pos[2]
-        grip_z = max(pos[2], bottom + FINGER_LENGTH / 2 + FINGERTIP_CLEARANCE)
+        # Grasp at mid-height, but high enough that the arm (level with the wrist) passes
+        # over the object's top, and never so low that the fingertips hit the support.
+        top_of = bottom + ex[2]
+        grip_z = max(
+            pos[2], top_of + ARM_CLEARANCE - FINGER_LENGTH / 2, bottom + FINGER_LENGTH / 2 + FINGERTIP_CLEARANCE
+        )
         if spec is None:
             grip_z = bottom + FINGER_LENGTH / 2 + FINGERTIP_CLEARANCE
         wrist = math.remainder(close_axis - across, math.pi)
         lift_at = grip_z + FINGER_LENGTH / 2 - BASE_HEIGHT
-        hover = self._hover(lift_at)
+        top = bottom + ex[2] if spec is not None else bottom + 0.03
+        hover = self._hover(lift_at, clear_z=top)
         self.move(lift=hover)
         self.move(yaw=self._face(heading))
         self.move(x=bx, y=by)
@@ -250,12 +260,21 @@ class Controller:
         self.holding = name
         self.move(arm=ARM_RANGE[0])
 
-    def _hover(self, lift_at: float) -> float:
-        """Lift target for reaching in: above the grasp height, and above a bin's walls."""
-        rim = self.world.places[self.at].rim_z if self.at in self.world.places else None
+    def _hover(self, lift_at: float, clear_z: float | None = None) -> float:
+        """Lift target for reaching in.
+
+        From above where there is room: the fingertips clear ``clear_z`` (the tallest thing
+        under the hand's path) and a bin's walls. Under a shelf there is no room above, so
+        the hand comes in from the side, just above its grasp height.
+        """
+        place = self.world.places[self.at]
         hover = lift_at + HOVER
-        if rim is not None:
-            hover = max(hover, rim + RIM_CLEARANCE + FINGER_LENGTH - BASE_HEIGHT)
+        tips = max(z for z in (clear_z, place.rim_z) if z is not None) if (clear_z or place.rim_z) else None
+        if tips is not None:
+            over = tips + RIM_CLEARANCE + FINGER_LENGTH - BASE_HEIGHT
+            room = place.ceiling_z is None or over + BASE_HEIGHT + HAND_HEIGHT <= place.ceiling_z
+            if room:
+                hover = max(hover, over)
         if not LIFT_RANGE[0] - BASE_HEIGHT <= hover <= LIFT_RANGE[1] - BASE_HEIGHT:
             raise PrimitiveError("unreachable", f"the hand would need to be at {hover + BASE_HEIGHT:.2f} m")
         return hover
@@ -292,7 +311,10 @@ class Controller:
         bottom_offset = (spec.extents[2] / 2) if spec is not None else 0.0
         lift_at = region.center[2] + bottom_offset + RELEASE_HEIGHT + hang + FINGER_LENGTH / 2 - BASE_HEIGHT
         bx, by, heading, arm = self._work_pose(spot)
-        self.move(lift=max(self.robot.pose(self.physics).lift, self._hover(lift_at)))
+        tallest = max((z for z in self._tops(region, name)), default=region.center[2])
+        carried_below = hang + bottom_offset  # how far the carried thing hangs below the grip centre
+        clear = tallest + carried_below - (FINGER_LENGTH / 2)
+        self.move(lift=max(self.robot.pose(self.physics).lift, self._hover(lift_at, clear_z=clear)))
         self.move(yaw=self._face(heading))
         self.move(x=bx, y=by)
         heading, arm = self._aim(spot)
@@ -304,9 +326,18 @@ class Controller:
         current = self.robot.pose(self.physics).grip
         self.move(grip=min(FINGER_RANGE[1], current + 2 * JAW_MARGIN), blocked_ok=("grip",))
         self.wait(0.3)
-        self.move(lift=self._hover(lift_at))
+        self.move(lift=self._hover(lift_at, clear_z=tallest))
         self.move(arm=ARM_RANGE[0])
         self.holding = None
+
+    def _tops(self, region: Region, name: str):
+        """Top heights of the objects resting in a region, other than ``name``, metres."""
+        for o, body in self.world.objects.items():
+            if o == name or o in self.world.liquids:
+                continue
+            p, _ = self._body_pose(body)
+            if region.contains(p, margin=0.05):
+                yield p[2] + self.world.object_specs[o].extents[2] / 2
 
     def _free_spot(self, region: Region, name: str) -> np.ndarray:
         """A point of the region's reachable strip that no other object occupies."""

@@ -81,6 +81,7 @@ class Place:
     support_geoms: list = dataclasses.field(default_factory=list)
     parent: str | None = None
     rim_z: float | None = None  # world height of walls the hand must clear to reach in, metres
+    ceiling_z: float | None = None  # world height of the shelf above, metres
 
 
 @dataclasses.dataclass
@@ -474,7 +475,9 @@ def _build_shelves(frame, parent: str, spec, locs: list[str], specs: dict, place
         reach = min(REACH_DEPTH, depth - 4 * wall)
         region = _region_from_local(placement, (depth / 2 - 2 * wall - reach / 2, cy, z),
                                     (reach / 2, half_w, SHELF_SPACING - 0.03))  # fmt: skip
-        out[loc] = Place(loc, "shelf", region, placement, support_geoms=[boards[lvl]], parent=parent)
+        ceiling = z - 0.01 + SHELF_SPACING - 0.01 if lvl > 1 else height - 2 * wall
+        out[loc] = Place(loc, "shelf", region, placement, support_geoms=[boards[lvl]], parent=parent,
+                         ceiling_z=ceiling)  # fmt: skip
     if parent not in out:
         # The fixture itself, as a location, holds what stands on its bottom shelf.
         bottom = out[locs[0]].region
