@@ -223,8 +223,10 @@ def build_world(scene: Scene, *, seed: int | None = None, catalog: cat.Catalog |
         if loc in scene.portable or loc in in_shelves or loc in shelves:
             continue
         half = _half(spec)
-        width = max(2 * half[1], needed_width(loc) + 0.1)
-        depth = max(2 * half[0], needed_depth(loc) + 0.1)
+        # Bins keep their contents clear of the walls (see _build_fixture), so they need more room.
+        pad = 2 * (0.02 + JAW_CLEARANCE) if spec.kind == "container" else 0.0
+        width = max(2 * half[1], needed_width(loc) + 0.1 + pad)
+        depth = max(2 * half[0], needed_depth(loc) + 0.1 + pad)
         if spec.kind == "room" or 2 * half[2] < PATCH_HEIGHT:
             width, depth = min(max(width, 1.2), 3.0), min(max(depth, 1.0), 1.6)
         ring_places.append(loc)
