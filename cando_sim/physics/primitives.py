@@ -44,7 +44,7 @@ WORK_STANDOFF = 0.55
 #: Clearance above an object before descending onto it, metres.
 HOVER = 0.04
 #: Lowest point of the fingertips above a support while grasping, metres.
-FINGERTIP_CLEARANCE = 0.006
+FINGERTIP_CLEARANCE = 0.003
 #: The jaws open this much wider than the object on each side, metres.
 JAW_MARGIN = 0.025
 #: An object is released this high above its support, metres.

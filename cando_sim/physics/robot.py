@@ -34,7 +34,7 @@ BASE_SIZE = (0.18, 0.18, 0.05)  # half extents, metres
 BASE_HEIGHT = 0.06  # base centre above the floor, metres
 MAST_X = -0.10  # mast position behind the base centre, metres
 ARM_OFFSET = 0.10  # gripper centre ahead of the mast with the arm retracted, metres
-LIFT_RANGE = (0.05, 1.45)  # metres above the floor
+LIFT_RANGE = (0.05, 1.95)  # metres above the floor: high shelves and fridge tops
 ARM_RANGE = (0.0, 0.65)  # telescoping extension, metres
 FINGER_RANGE = (0.0, 0.16)  # each finger's opening from the centre line, metres
 FINGER_LENGTH = 0.10  # metres
@@ -110,7 +110,8 @@ class Robot:
                       damping=5, limited=True, armature=0.2)  # fmt: skip
             f.add("geom", name=f"finger_{side}", type="box", size=(0.012, 0.006, FINGER_LENGTH / 2),
                   pos=(0, sign * 0.009, -FINGER_LENGTH / 2), material=grey, mass=0.05)  # fmt: skip
-            f.add("geom", name=f"pad_{side}", type="box", size=(0.012, 0.003, FINGER_LENGTH / 2 - 0.005),
+            # Pads run down to the fingertips, so flat things (a phone, a fork) can be pinched.
+            f.add("geom", name=f"pad_{side}", type="box", size=(0.012, 0.003, FINGER_LENGTH / 2 - 0.001),
                   pos=(0, 0, -FINGER_LENGTH / 2), friction=PAD_FRICTION, condim=4,
                   material=accent, mass=0.01)  # fmt: skip
             self.fingers.append(j)

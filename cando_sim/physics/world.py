@@ -53,6 +53,8 @@ SHELF_BOTTOM, SHELF_SPACING = 0.25, 0.24
 JAW_CLEARANCE = 0.06
 #: Height of the hand-over table in front of the user, metres.
 HANDOVER_HEIGHT = 0.7
+#: Depth of that table, metres: deep enough for a tray or a loaf.
+HANDOVER_DEPTH = 0.5
 WALL_THICKNESS = 0.05
 FLOOR_RGBA = (0.93, 0.92, 0.89, 1)
 WALL_RGBA = (0.97, 0.97, 0.96, 1)
@@ -227,6 +229,8 @@ def build_world(scene: Scene, *, seed: int | None = None, catalog: cat.Catalog |
         pad = 2 * (0.02 + JAW_CLEARANCE) if spec.kind == "container" else 0.0
         width = max(2 * half[1], needed_width(loc) + 0.1 + pad)
         depth = max(2 * half[0], needed_depth(loc) + 0.1 + pad)
+        if spec.kind == "user":
+            depth = max(depth, HANDOVER_DEPTH + 0.4)  # the person stands behind the hand-over table
         if spec.kind == "room" or 2 * half[2] < PATCH_HEIGHT:
             width, depth = min(max(width, 1.2), 3.0), min(max(depth, 1.0), 1.6)
         ring_places.append(loc)
@@ -361,14 +365,15 @@ def _build_fixture(frame, loc: str, spec, kind: str, placement: Placement, fp: F
         return Place(loc, kind, region, placement, support_geoms=[g])
     if kind == "user":
         # A person standing behind a small hand-over table; things "given" rest on it.
-        frame.add("geom", name=f"{frame.name}_torso", type="capsule", size=(0.17, 0.45), pos=(-0.3, 0, 0.9),
+        frame.add("geom", name=f"{frame.name}_torso", type="capsule", size=(0.17, 0.45), pos=(-depth / 2 + 0.2, 0, 0.9),
                   rgba=rgba, contype=0, conaffinity=0)  # fmt: skip
-        frame.add("geom", name=f"{frame.name}_head", type="sphere", size=(0.11,), pos=(-0.3, 0, 1.62),
+        frame.add("geom", name=f"{frame.name}_head", type="sphere", size=(0.11,), pos=(-depth / 2 + 0.2, 0, 1.62),
                   rgba=(0.93, 0.78, 0.66, 1), contype=0, conaffinity=0)  # fmt: skip
+        h = HANDOVER_DEPTH / 2
         g = frame.add("geom", name=f"{frame.name}_handover", type="box",
-                      size=(0.2, width / 2, HANDOVER_HEIGHT / 2), pos=(depth / 2 - 0.2, 0, HANDOVER_HEIGHT / 2),
+                      size=(h, width / 2, HANDOVER_HEIGHT / 2), pos=(depth / 2 - h, 0, HANDOVER_HEIGHT / 2),
                       rgba=(0.80, 0.82, 0.86, 1))  # fmt: skip
-        region = _region_from_local(placement, (depth / 2 - 0.2, 0, HANDOVER_HEIGHT), (0.17, width / 2 - 0.03, 0.5))
+        region = _region_from_local(placement, (depth / 2 - h, 0, HANDOVER_HEIGHT), (h - 0.04, width / 2 - 0.04, 0.5))
         return Place(loc, kind, region, placement, support_geoms=[g])
     height = float(_half(spec)[2] * 2)
     if kind == "container":
