@@ -269,7 +269,11 @@ class Controller:
         """
         place = self.world.places[self.at]
         hover = lift_at + HOVER
-        tips = max(z for z in (clear_z, place.rim_z) if z is not None) if (clear_z or place.rim_z) else None
+        rim = place.rim_z
+        if place.body is not None:
+            # A prop's walls move with it: clear them where the prop stands now.
+            rim = float(self.physics.bind(place.body).xpos[2]) + (place.rim_z or 0.0)
+        tips = max(z for z in (clear_z, rim) if z is not None) if (clear_z or rim) else None
         if tips is not None:
             over = tips + RIM_CLEARANCE + FINGER_LENGTH - BASE_HEIGHT
             room = place.ceiling_z is None or over + BASE_HEIGHT + HAND_HEIGHT <= place.ceiling_z

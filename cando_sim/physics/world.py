@@ -48,7 +48,9 @@ PATCH_HEIGHT = 0.05
 #: Rolling and torsional friction floors for round objects (metres): without them balls never stop.
 MIN_ROLL_FRICTION, MIN_TORSION_FRICTION = 0.01, 0.03
 #: Shelf fixtures (a fridge): height of the lowest shelf and the spacing between shelves, metres.
-SHELF_BOTTOM, SHELF_SPACING = 0.25, 0.24
+SHELF_BOTTOM, SHELF_SPACING, SHELF_MAX_SPACING = 0.25, 0.24, 0.34
+#: Room above the tallest shelved thing for the hand to reach over it, metres.
+SHELF_HAND_ROOM = 0.12
 #: Room the open jaws need beside an object in a bin, metres.
 JAW_CLEARANCE = 0.06
 #: Height of the hand-over table in front of the user, metres.
@@ -82,7 +84,7 @@ class Place:
     body: object | None = None
     support_geoms: list = dataclasses.field(default_factory=list)
     parent: str | None = None
-    rim_z: float | None = None  # world height of walls the hand must clear to reach in, metres
+    rim_z: float | None = None  # height of walls the hand must clear to reach in (world; props: body frame), metres
     ceiling_z: float | None = None  # world height of the shelf above, metres
 
 
@@ -434,13 +436,17 @@ def _build_prop(root, loc: str, spec, placement: Placement, fp: Footprint, stand
                      mass=0.03)  # fmt: skip
     region = Region(center=(x, y, stand_height + base_t), half=(half[0] * 0.8, half[1] * 0.8, max(0.3, 2 * half[2])),
                     yaw=placement.yaw)  # fmt: skip
-    return Place(loc, "prop", region, placement, body=body, support_geoms=[base])
+    # For a prop, rim_z is relative to its body origin: the prop moves.
+    return Place(loc, "prop", region, placement, body=body, support_geoms=[base], rim_z=base_t + max(rim_h, 0.0))
 
 
-def _build_shelves(frame, parent: str, spec, locs: list[str], specs: dict, placement: Placement, fp: Footprint):
+def _build_shelves(
+    frame, parent: str, spec, locs: list[str], specs: dict, placement: Placement, fp: Footprint, tallest: float = 0.0
+):
     """A shelf fixture (a fridge with its floors as locations): open at the front, shelves inside.
 
     Level 1 is the top shelf, as the release counts; ``left``/``right`` split it into columns.
+    Shelves are spaced for the tallest thing on them plus the hand that reaches over it.
     """
     rgba = _rgba(spec)
     depth, width = fp.depth, fp.width
@@ -452,7 +458,8 @@ def _build_shelves(frame, parent: str, spec, locs: list[str], specs: dict, place
             return shelf.level
         return levels if shelf.position == "bottom" else 1 if shelf.position == "top" else (levels + 1) // 2
 
-    height = SHELF_BOTTOM + SHELF_SPACING * levels + 0.1
+    spacing = float(np.clip(tallest + SHELF_HAND_ROOM, SHELF_SPACING, SHELF_MAX_SPACING))
+    height = SHELF_BOTTOM + spacing * levels + 0.1
     wall = 0.02
     for k, (x, y, sx, sy, sz, z) in enumerate((
         (-depth / 2 + wall, 0, wall, width / 2, height / 2, height / 2),  # back
@@ -464,7 +471,7 @@ def _build_shelves(frame, parent: str, spec, locs: list[str], specs: dict, place
     out: dict[str, Place] = {}
     boards = {}
     for lvl in range(1, levels + 1):
-        z = SHELF_BOTTOM + SHELF_SPACING * (levels - lvl)
+        z = SHELF_BOTTOM + spacing * (levels - lvl)
         boards[lvl] = frame.add("geom", name=f"{frame.name}_shelf{lvl}", type="box",
                                 size=(depth / 2 - wall, width / 2 - 2 * wall, 0.01), pos=(0, 0, z),
                                 rgba=(0.92, 0.95, 0.97, 1))  # fmt: skip
@@ -477,12 +484,12 @@ def _build_shelves(frame, parent: str, spec, locs: list[str], specs: dict, place
             cy, half_w = (inner / 2 if side == "left" else -inner / 2), inner / 2 - 0.01
         else:
             cy, half_w = 0.0, inner - 0.01
-        z = SHELF_BOTTOM + SHELF_SPACING * (levels - lvl) + 0.01
+        z = SHELF_BOTTOM + spacing * (levels - lvl) + 0.01
         # The strip stops short of the board's front edge, so nothing starts on the brink.
         reach = min(REACH_DEPTH, depth - 4 * wall)
         region = _region_from_local(placement, (depth / 2 - 2 * wall - reach / 2, cy, z),
-                                    (reach / 2, half_w, SHELF_SPACING - 0.03))  # fmt: skip
-        ceiling = z - 0.01 + SHELF_SPACING - 0.01 if lvl > 1 else height - 2 * wall
+                                    (reach / 2, half_w, spacing - 0.03))  # fmt: skip
+        ceiling = z - 0.01 + spacing - 0.01 if lvl > 1 else height - 2 * wall
         out[loc] = Place(loc, "shelf", region, placement, support_geoms=[boards[lvl]], parent=parent,
                          ceiling_z=ceiling)  # fmt: skip
     if parent not in out:
