@@ -202,8 +202,11 @@ def _plan_with_planner(args) -> int:
         raise CliError(f"unknown planner {args.planner!r}; installed: {', '.join(sorted(planners)) or 'none'}")
     scene = _scene(args)
     pool = _scene_set(args, scene.source).scenes
+    renderer = None
+    if args.images in ("rendered", "both"):
+        from cando_sim.render import renderer
     try:
-        images = images_for(scene, args.images)
+        images = images_for(scene, args.images, renderer=renderer)
     except ValueError as err:
         raise CliError(str(err)) from None
     task = make_task(
@@ -389,6 +392,10 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--source", choices=SOURCES, default="cando")
     s.add_argument("--no-engine", action="store_true", help="skip A* planning (counts only)")
     s.set_defaults(func=cmd_stats)
+
+    from cando_sim.render.cli import add_render_parser
+
+    add_render_parser(sub, [common])
 
     d = sub.add_parser("data", parents=[common], help="manage the Can-Do release")
     dsub = d.add_subparsers(dest="data_command", required=True, metavar="ACTION")

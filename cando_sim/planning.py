@@ -268,12 +268,8 @@ def images_for(scene: Scene, source: ImageSource | str = ImageSource.ORIGINAL, *
     Args:
         scene: the scene.
         source: the release's images, rendered views, both, or none (text only).
-        renderer: ``f(scene) -> list of image paths`` producing rendered views. Rendered
-            views come from cando-sim's renderer once it exists; until then a caller
-            must pass one.
-
-    Raises:
-        ValueError: when rendered views are asked for and no renderer is available.
+        renderer: ``f(scene) -> list of image paths`` producing rendered views; default:
+            :func:`cando_sim.render.renderer` (the overview and each occupied location).
     """
     source = ImageSource(source)
     if source is ImageSource.NONE:
@@ -281,10 +277,7 @@ def images_for(scene: Scene, source: ImageSource | str = ImageSource.ORIGINAL, *
     out: list[str] = list(scene.images) if source in (ImageSource.ORIGINAL, ImageSource.BOTH) else []
     if source in (ImageSource.RENDERED, ImageSource.BOTH):
         if renderer is None:
-            raise ValueError(
-                f"rendered views of {scene.id} need a renderer; cando-sim's headless renderer is not built yet, "
-                "so pass renderer=... or use images='original'"
-            )
+            from cando_sim.render import renderer
         out += [str(p) for p in renderer(scene)]
     return tuple(out)
 

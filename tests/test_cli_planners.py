@@ -108,6 +108,15 @@ def test_unknown_planner_is_a_usage_error(capsys):
     assert code == 2 and "unknown planner 'oracle'" in err and "neuroground" in err
 
 
-def test_rendered_images_without_a_renderer_is_a_usage_error(capsys):
-    code, _, err = run(capsys, "plan", SCENE, "--planner", "direct", "--model", "openai:x", "--images", "rendered")
-    assert code == 2 and "renderer" in err
+def test_rendered_views_are_sent_inline(capsys, openai_server, monkeypatch, tmp_path):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    url, seen = openai_server
+    code, out, err = run(capsys, "plan", SCENE, "--planner", "neuroground", "--model", "openai:gpt-4o",
+                         "--base-url", url, "--images", "rendered", "--json")  # fmt: skip
+    data = json.loads(out)
+    assert code == 0, err
+    assert data["images"] and all(p.endswith(".png") for p in data["images"])
+    parts = [p for m in seen[0]["body"]["messages"] if isinstance(m["content"], list) for p in m["content"]]
+    images = [p for p in parts if p["type"] == "image_url"]
+    assert len(images) == len(data["images"])
+    assert all(p["image_url"]["url"].startswith("data:image/png;base64,") for p in images)
