@@ -9,7 +9,7 @@ from cando_sim.builtin import load_builtin
 from cando_sim.release import load_release
 from cando_sim.scene import Scene
 
-__all__ = ["SceneSet", "load_scenes", "SOURCES", "UnknownSceneError"]
+__all__ = ["SceneSet", "load_scenes", "source_of", "SOURCES", "UnknownSceneError"]
 
 SOURCES = ("cando", "builtin", "all")
 
@@ -41,6 +41,15 @@ class SceneSet:
         close = difflib.get_close_matches(ref, list(by_id), n=3, cutoff=0.5)
         hint = f"; did you mean {', '.join(close)}?" if close else ""
         raise UnknownSceneError(f"unknown scene {ref!r}{hint} (`cando scenes` lists them)")
+
+
+def source_of(ref: str) -> str:
+    """Which source a scene reference needs loading: ``cando/12`` or ``12`` the release, and so on."""
+    if ref.startswith("builtin/"):
+        return "builtin"
+    if ref.startswith("cando/") or ref.isdigit():
+        return "cando"
+    return "all"
 
 
 def load_scenes(source: str = "all", *, data=None) -> SceneSet:

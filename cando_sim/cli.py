@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from tqdm import tqdm
 
 from cando_sim import __version__
-from cando_sim.catalog import SOURCES, SceneSet, UnknownSceneError, load_scenes
+from cando_sim.catalog import SOURCES, SceneSet, UnknownSceneError, load_scenes, source_of
 from cando_sim.plan import PlanParseError, format_plan, parse_plan
 from cando_sim.release.source import DataNotFoundError
 from cando_sim.scene import Scene, SceneError
@@ -53,15 +53,8 @@ def _scene_set(args, source: str) -> SceneSet:
 
 
 def _scene(args) -> Scene:
-    ref = args.scene
-    if ref.startswith("builtin/"):
-        source = "builtin"
-    elif ref.startswith("cando/") or ref.isdigit():
-        source = "cando"
-    else:
-        source = "all"
     try:
-        return _scene_set(args, source).get(ref)
+        return _scene_set(args, source_of(args.scene)).get(args.scene)
     except UnknownSceneError as err:
         raise CliError(str(err)) from None
 

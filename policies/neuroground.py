@@ -22,10 +22,10 @@ from cando_sim import names
 from cando_sim.planning import PlannerOutput, PlanningTask
 from cando_sim.scene import Category, Goal, Scene, SceneError, State, assign_goal, index_instances, label_of
 from cando_sim.symbolic import engine
-from policies.model import ChatModel, ModelError
+from policies.model import ModelError
 from policies.parsing import StateParse, parse_plan_output, parse_state_block, parse_states
 from policies.prompts import Strategy, build_messages
-from policies.strategies import CallLog, ModelHandle, plan_output, task_names
+from policies.strategies import CallLog, _OnePass, plan_output, task_names
 
 __all__ = ["GroundingError", "scene_from_states", "ground_answer", "NeuroGroundPlanner", "NeuroGroundNoEnginePlanner"]
 
@@ -180,24 +180,12 @@ def _rest(out: PlannerOutput) -> dict[str, Any]:
     }
 
 
-class NeuroGroundPlanner:
+class NeuroGroundPlanner(_OnePass):
     """State-grounded prompting plus the A* engine on the predicted states."""
 
     name = "neuroground"
+    strategy = Strategy.NEUROGROUND
     use_engine = True
-
-    def __init__(
-        self,
-        *,
-        model: str | ChatModel | None = None,
-        base_url: str | None = None,
-        temperature: float = 0.0,
-        seed: int | None = None,
-        max_tokens: int = 1024,
-    ):
-        self.model = ModelHandle(
-            model, base_url=base_url, temperature=temperature, seed=seed, max_tokens=max_tokens, planner=self.name
-        )
 
     def plan(self, task: PlanningTask, scene: Scene | None = None) -> PlannerOutput:
         """Plans from ``task`` alone; ``scene`` (the ground truth) is never read."""

@@ -101,17 +101,10 @@ def _load(args, source: str):
 
 
 def _scene(args):
-    from cando_sim.catalog import UnknownSceneError
+    from cando_sim.catalog import UnknownSceneError, source_of
 
-    ref = args.scene
-    if ref.startswith("builtin/"):
-        source = "builtin"
-    elif ref.startswith("cando/") or ref.isdigit():
-        source = "cando"
-    else:
-        source = "all"
     try:
-        return _load(args, source).get(ref)
+        return _load(args, source_of(args.scene)).get(args.scene)
     except UnknownSceneError as err:
         raise _Usage(str(err)) from None
 
