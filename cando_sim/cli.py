@@ -19,7 +19,7 @@ from cando_sim.plan import PlanParseError, format_plan, parse_plan
 from cando_sim.release.source import DataNotFoundError
 from cando_sim.scene import Scene, SceneError
 
-__all__ = ["main"]
+__all__ = ["main", "CliError", "emit", "scene_set", "resolve_scene"]
 
 EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
 
@@ -28,7 +28,8 @@ class CliError(Exception):
     """A usage or input error: printed on stderr, exit code 2."""
 
 
-def _emit(args, data, text: str) -> None:
+def emit(args, data, text: str) -> None:
+    """Prints ``data`` as JSON with ``--json``, else ``text``."""
     if args.json:
         json.dump(data, sys.stdout, indent=2, ensure_ascii=False, default=str)
         sys.stdout.write("\n")
@@ -42,7 +43,8 @@ def _table(rows: list[Sequence], header: Sequence[str]) -> str:
     return "\n".join([line(header), line(["-" * w for w in widths])] + [line(r) for r in rows])
 
 
-def _scene_set(args, source: str) -> SceneSet:
+def scene_set(args, source: str) -> SceneSet:
+    """Loads a source's scenes, warning about the ones that failed; a missing release is a usage error."""
     try:
         sset = load_scenes(source, data=args.data)
     except DataNotFoundError as err:
@@ -52,9 +54,10 @@ def _scene_set(args, source: str) -> SceneSet:
     return sset
 
 
-def _scene(args) -> Scene:
+def resolve_scene(args) -> Scene:
+    """The scene ``args.scene`` names; an unknown id is a usage error that suggests close ids."""
     try:
-        return _scene_set(args, source_of(args.scene)).get(args.scene)
+        return scene_set(args, source_of(args.scene)).get(args.scene)
     except UnknownSceneError as err:
         raise CliError(str(err)) from None
 
@@ -75,7 +78,7 @@ def _scene_summary(s: Scene) -> dict:
 
 # -- commands ---------------------------------------------------------------------
 def cmd_scenes(args) -> int:
-    sset = _scene_set(args, args.source)
+    sset = scene_set(args, args.source)
     rows = [_scene_summary(s) for s in sset.scenes]
     text = _table(
         [
@@ -84,12 +87,12 @@ def cmd_scenes(args) -> int:
         ],  # fmt: skip
         ("id", "category", "aspect", "ref", "instruction"),
     )
-    _emit(args, rows, text + f"\n\n{len(rows)} scenes")
+    emit(args, rows, text + f"\n\n{len(rows)} scenes")
     return EXIT_OK
 
 
 def cmd_show(args) -> int:
-    s = _scene(args)
+    s = resolve_scene(args)
     data = _scene_summary(s) | {
         "images": list(s.images),
         "initial": s.initial.as_text(),
@@ -113,7 +116,7 @@ def cmd_show(args) -> int:
         f"reference:   {data['reference_plan'] or '-'}",
         f"images:      {len(s.images)}",
     ] + [f"note:        {n}" for n in s.notes]
-    _emit(args, data, "\n".join(lines))
+    emit(args, data, "\n".join(lines))
     return EXIT_OK
 
 
@@ -127,7 +130,7 @@ def _parse_plan_arg(text: str):
 def cmd_validate(args) -> int:
     from cando_sim.symbolic.executor import NativeExecutor
 
-    s = _scene(args)
+    s = resolve_scene(args)
     plan = _parse_plan_arg(args.plan)
     verdict = NativeExecutor(s).run(plan)
     data = {"scene": s.id, "plan": format_plan(plan), **verdict.to_dict()}
@@ -140,7 +143,7 @@ def cmd_validate(args) -> int:
         if args.validator == "up":
             data.update(uv.to_dict())
     text = ("VALID" if data["valid"] else "INVALID") + f": {data['reason']}"
-    _emit(args, data, text)
+    emit(args, data, text)
     return EXIT_OK if data["valid"] else EXIT_INVALID
 
 
@@ -149,7 +152,7 @@ def cmd_plan(args) -> int:
         return _plan_with_planner(args)
     from cando_sim.symbolic.engine import solve
 
-    s = _scene(args)
+    s = resolve_scene(args)
     result = solve(s, use_cache=not args.no_cache)
     data = {
         "scene": s.id,
@@ -162,7 +165,7 @@ def cmd_plan(args) -> int:
         "cached": result.cached,
     }
     text = f"{data['plan']}\n({data['length']} actions)" if result.solved else f"no plan: {result.reason}"
-    _emit(args, data, text)
+    emit(args, data, text)
     return EXIT_OK if result.solved else EXIT_INVALID
 
 
@@ -193,8 +196,8 @@ def _plan_with_planner(args) -> int:
     planners = available_planners()
     if args.planner not in planners:
         raise CliError(f"unknown planner {args.planner!r}; installed: {', '.join(sorted(planners)) or 'none'}")
-    scene = _scene(args)
-    pool = _scene_set(args, scene.source).scenes
+    scene = resolve_scene(args)
+    pool = scene_set(args, scene.source).scenes
     renderer = None
     if args.images in ("rendered", "both"):
         from cando_sim.render import renderer
@@ -239,7 +242,7 @@ def _plan_with_planner(args) -> int:
         "demonstration": task.demonstration.scene_id if task.demonstration else None,
     }
     text = f"{data['plan'] or '-'}\n{'VALID' if data['valid'] else 'INVALID'}: {data['reason']}"
-    _emit(args, data, text)
+    emit(args, data, text)
     return EXIT_OK if data["valid"] else EXIT_INVALID
 
 
@@ -256,7 +259,7 @@ def cmd_stats(args) -> int:
     from cando_sim.stats import LENGTH_BINS, PAPER_LENGTH_PERCENT, compute_stats
     from cando_sim.symbolic.engine import solve
 
-    sset = _scene_set(args, args.source)
+    sset = scene_set(args, args.source)
     engine = None
     if not args.no_engine:
         bar = tqdm(total=len(sset.scenes), desc="A* planning", unit="scene", disable=args.json or None)
@@ -293,7 +296,7 @@ def cmd_stats(args) -> int:
     for role, cov in coverage.items():
         lines.append(f"  {role}: {cov['explicit']} / {cov['derived']} / {len(cov['fallback'])}")
         lines += [f"    fallback: {name}" for name in cov["fallback"]]
-    _emit(args, data, "\n".join(lines))
+    emit(args, data, "\n".join(lines))
     return EXIT_OK
 
 
@@ -335,7 +338,7 @@ def cmd_data_fetch(args) -> int:
         f"{len(report.failed)} failed -> {report.dest}"
     )
     text += "".join(f"\n  failed {p}: {r}" for p, r in report.failed)
-    _emit(args, data, text)
+    emit(args, data, text)
     return EXIT_OK if report.ok else EXIT_USAGE
 
 

@@ -14,6 +14,7 @@ import numpy as np
 
 from cando_sim.physics.layout import Region
 from cando_sim.physics.robot import ROBOT_CONTYPE
+from cando_sim.physics.world import PROP_BASE_THICKNESS
 
 __all__ = ["PhysicalState", "read_state", "AT_REST_SPEED", "AT_REST_SPIN", "REGION_MARGIN"]
 
@@ -64,9 +65,9 @@ def region_of(world, physics, loc: str) -> Region:
     pos = np.array(b.xpos)
     mat = np.array(b.xmat).reshape(3, 3)
     yaw = float(np.arctan2(mat[1, 0], mat[0, 0]))
-    r = place.region
-    return Region(center=(float(pos[0]), float(pos[1]), float(pos[2] + (r.center[2] - place.region.center[2]) + 0.008)),
-                  half=r.half, yaw=yaw)  # fmt: skip
+    # Contents rest on the prop's base plate, PROP_BASE_THICKNESS above its origin.
+    return Region(center=(float(pos[0]), float(pos[1]), float(pos[2]) + PROP_BASE_THICKNESS), half=place.region.half,
+                  yaw=yaw)  # fmt: skip
 
 
 def read_state(world, physics) -> PhysicalState:
@@ -118,8 +119,6 @@ def read_state(world, physics) -> PhysicalState:
         pos = np.array(d.xpos[bid])
         if m.body_jntnum[bid] == 0:
             # A fixed appliance counts where its footprint is, however tall it stands.
-            pos = pos.copy()
-            pos[2] = 0.0
             inside = [
                 loc for loc, r in regions.items() if r.contains(np.r_[pos[:2], r.center[2]], margin=REGION_MARGIN)
             ]

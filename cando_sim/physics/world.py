@@ -43,6 +43,8 @@ START_NOISE_POS, START_NOISE_YAW = 0.01, math.radians(10)
 MASS_RANGE = (0.02, 3.0)
 #: Height of the stand a free-standing prop location (plate, bowl) sits on, metres.
 STAND_HEIGHT = 0.55
+#: Thickness of a prop's base plate, the surface its contents rest on, metres.
+PROP_BASE_THICKNESS = 0.008
 #: A surface thinner than this is a floor area (a rug, the ground), metres.
 PATCH_HEIGHT = 0.05
 #: Rolling and torsional friction floors for round objects (metres): without them balls never stop.
@@ -419,7 +421,7 @@ def _build_prop(root, loc: str, spec, placement: Placement, fp: Footprint, stand
                   euler=(0, 0, placement.yaw))  # fmt: skip
     body.add("freejoint")
     rgba = _rgba(spec)
-    base_t = 0.008
+    base_t = PROP_BASE_THICKNESS
     base = body.add("geom", name=f"{body.name}_base", type="box" if spec.shape == "box" else "cylinder",
                     size=(half[0], half[1], base_t / 2) if spec.shape == "box" else (half[0], base_t / 2),
                     pos=(0, 0, base_t / 2), rgba=rgba, mass=0.2)  # fmt: skip

@@ -19,11 +19,11 @@ This module imports neither MuJoCo nor the renderer until a command runs, so bui
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from collections.abc import Sequence
 
-# Neither imports MuJoCo: parsing and checking arguments stays cheap.
+# The shared CLI helpers; none of these imports MuJoCo, so parsing stays cheap.
+from cando_sim.cli import CliError, emit, resolve_scene, scene_set
 from cando_sim.render.cameras import VIEW_TOKENS, resolve_views
 from cando_sim.render.settings import KINDS, parse_size
 
@@ -34,10 +34,6 @@ _DESCRIPTION = "Render a scene's views headlessly: RGB, depth, segmentation and 
 #: The contact sheet's default and smallest scene counts (one per category at least).
 SHEET_DEFAULT_N, SHEET_MIN_N = 12, 3
 SHEET_DEFAULT_SIZE = "320x240"
-
-
-class _Usage(Exception):
-    """A usage or input error: printed on stderr, exit code 2."""
 
 
 def add_render_parser(subparsers, parents: Sequence[argparse.ArgumentParser] = ()) -> argparse.ArgumentParser:
@@ -72,49 +68,19 @@ def _check_size(text: str) -> tuple[int, int]:
     try:
         return parse_size(text)
     except ValueError as err:
-        raise _Usage(f"--size: {err}") from None
+        raise CliError(f"--size: {err}") from None
 
 
 def _check_views(views: tuple[str, ...]) -> None:
     for v in views:
         if v not in VIEW_TOKENS and not (v.startswith("location:") and len(v) > len("location:")):
-            raise _Usage(f"--views: unknown view {v!r}; expected {', '.join(VIEW_TOKENS)} or location:NAME")
+            raise CliError(f"--views: unknown view {v!r}; expected {', '.join(VIEW_TOKENS)} or location:NAME")
 
 
 def _check_kinds(kinds: tuple[str, ...]) -> None:
     for k in kinds:
         if k not in KINDS:
-            raise _Usage(f"--kinds: unknown kind {k!r}; expected some of {', '.join(KINDS)}")
-
-
-def _load(args, source: str):
-    from cando_sim.catalog import load_scenes
-    from cando_sim.release.source import DataNotFoundError
-
-    try:
-        sset = load_scenes(source, data=getattr(args, "data", None))
-    except DataNotFoundError as err:
-        raise _Usage(str(err)) from None
-    for where, message in sset.errors:
-        print(f"warning: skipped {where}: {message}", file=sys.stderr)
-    return sset
-
-
-def _scene(args):
-    from cando_sim.catalog import UnknownSceneError, source_of
-
-    try:
-        return _load(args, source_of(args.scene)).get(args.scene)
-    except UnknownSceneError as err:
-        raise _Usage(str(err)) from None
-
-
-def _emit(args, data: dict, text: str) -> None:
-    if getattr(args, "json", False):
-        json.dump(data, sys.stdout, indent=2, ensure_ascii=False, default=str)
-        sys.stdout.write("\n")
-    else:
-        print(text)
+            raise CliError(f"--kinds: unknown kind {k!r}; expected some of {', '.join(KINDS)}")
 
 
 def _render_one(args) -> int:
@@ -123,11 +89,11 @@ def _render_one(args) -> int:
     _check_views(views)
     _check_kinds(kinds)
     size = _check_size(args.size or "640x480")
-    scene = _scene(args)
+    scene = resolve_scene(args)
     try:
         resolve_views(views, scene.locations)
     except ValueError as err:
-        raise _Usage(f"--views: {err}") from None
+        raise CliError(f"--views: {err}") from None
     from cando_sim.render.render import render_scene
 
     m = render_scene(scene, views=views, size=size, kinds=kinds, out_dir=args.out, fast=args.fast, seed=args.seed,
@@ -137,31 +103,31 @@ def _render_one(args) -> int:
     lines += [f"  {v.name}: {', '.join(v.files[k] for k in v.files)}" for v in m.views]
     if m.fallbacks:
         lines.append(f"  generic shapes for: {', '.join(m.fallbacks)}")
-    _emit(args, data, "\n".join(lines))
+    emit(args, data, "\n".join(lines))
     return EXIT_OK
 
 
 def _render_sheet(args) -> int:
     n = args.contact_sheet
     if args.scene is not None:
-        raise _Usage("give either SCENE or --contact-sheet, not both")
+        raise CliError("give either SCENE or --contact-sheet, not both")
     if n < SHEET_MIN_N:
-        raise _Usage(f"--contact-sheet {n}: needs at least {SHEET_MIN_N} scenes, one per category")
+        raise CliError(f"--contact-sheet {n}: needs at least {SHEET_MIN_N} scenes, one per category")
     for flag, value in (("--views", args.views), ("--kinds", args.kinds), ("--seed", args.seed)):
         if value is not None:
-            raise _Usage(f"{flag} does not apply to --contact-sheet (it renders overview RGB images)")
+            raise CliError(f"{flag} does not apply to --contact-sheet (it renders overview RGB images)")
     if args.jobs < 1:
-        raise _Usage(f"--jobs {args.jobs}: must be at least 1")
+        raise CliError(f"--jobs {args.jobs}: must be at least 1")
     size = _check_size(args.size or SHEET_DEFAULT_SIZE)
     from pathlib import Path
 
     from cando_sim.render.sheet import contact_sheet, pick_scenes
 
-    scenes = pick_scenes(_load(args, "all").scenes, n)
+    scenes = pick_scenes(scene_set(args, "all").scenes, n)
     path = contact_sheet(scenes, Path(args.out) / "contact_sheet.png", tile=size, fast=args.fast,
                          workers=args.jobs, data=getattr(args, "data", None))  # fmt: skip
     data = {"contact_sheet": str(path), "scenes": [s.id for s in scenes]}
-    _emit(args, data, f"{len(scenes)} scenes -> {path}")
+    emit(args, data, f"{len(scenes)} scenes -> {path}")
     return EXIT_OK
 
 
@@ -173,9 +139,9 @@ def cmd_render(args) -> int:
         if args.contact_sheet is not None:
             return _render_sheet(args)
         if args.scene is None:
-            raise _Usage("give a SCENE id (e.g. cando/4) or --contact-sheet N")
+            raise CliError("give a SCENE id (e.g. cando/4) or --contact-sheet N")
         return _render_one(args)
-    except (_Usage, BackendError) as err:
+    except (CliError, BackendError) as err:
         print(f"cando render: error: {err}", file=sys.stderr)
         return EXIT_USAGE
 
