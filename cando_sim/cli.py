@@ -19,7 +19,7 @@ from cando_sim.plan import PlanParseError, format_plan, parse_plan
 from cando_sim.release.source import DataNotFoundError
 from cando_sim.scene import Scene, SceneError
 
-__all__ = ["main", "CliError", "emit", "scene_set", "resolve_scene"]
+__all__ = ["main", "CliError", "emit", "format_table", "scene_set", "resolve_scene"]
 
 EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
 
@@ -37,7 +37,8 @@ def emit(args, data, text: str) -> None:
         print(text)
 
 
-def _table(rows: list[Sequence], header: Sequence[str]) -> str:
+def format_table(rows: list[Sequence], header: Sequence[str]) -> str:
+    """Rows as left-aligned text columns under a header and a rule."""
     widths = [max(len(str(x)) for x in col) for col in zip(header, *rows, strict=True)]
     line = lambda r: "  ".join(str(x).ljust(w) for x, w in zip(r, widths, strict=True)).rstrip()  # noqa: E731
     return "\n".join([line(header), line(["-" * w for w in widths])] + [line(r) for r in rows])
@@ -80,7 +81,7 @@ def _scene_summary(s: Scene) -> dict:
 def cmd_scenes(args) -> int:
     sset = scene_set(args, args.source)
     rows = [_scene_summary(s) for s in sset.scenes]
-    text = _table(
+    text = format_table(
         [
             (r["id"], r["category"], r["aspect"], "yes" if r["reference_plan"] else "", r["instruction"][:60])
             for r in rows
@@ -276,8 +277,8 @@ def cmd_stats(args) -> int:
     data = stats.to_dict()
     coverage = _catalogue_coverage(sset.scenes)
     data["catalogue"] = coverage
-    lines = [f"{stats.scenes} scenes", "", _table(sorted(stats.by_category.items()), ("category", "scenes")), ""]
-    lines.append(_table(sorted(stats.by_aspect.items()), ("category/aspect", "scenes")))
+    lines = [f"{stats.scenes} scenes", "", format_table(sorted(stats.by_category.items()), ("category", "scenes")), ""]
+    lines.append(format_table(sorted(stats.by_aspect.items()), ("category/aspect", "scenes")))
     lines += ["", f"reference plans: {stats.reference_plans}, valid: {stats.reference_valid}"]
     lines += [f"  invalid {k}: {v}" for k, v in stats.reference_invalid.items()]
     lines += [f"refusal scenes: {stats.refusals}", f"unjudgeable: {len(stats.unjudgeable)}"]
@@ -291,7 +292,7 @@ def cmd_stats(args) -> int:
             n = stats.length_histogram[b]
             pct = 100 * n / total
             rows.append((b, n, f"{pct:.1f}", f"{PAPER_LENGTH_PERCENT[b]:.1f}", "#" * round(pct / 2)))
-        lines += ["", _table(rows, ("length", "plans", "%", "paper %", ""))]
+        lines += ["", format_table(rows, ("length", "plans", "%", "paper %", ""))]
     lines += ["", "physical catalogue coverage (names with an entry / resolved by a rule / fallback):"]
     for role, cov in coverage.items():
         lines.append(f"  {role}: {cov['explicit']} / {cov['derived']} / {len(cov['fallback'])}")
@@ -392,6 +393,10 @@ def build_parser() -> argparse.ArgumentParser:
     from cando_sim.render.cli import add_render_parser
 
     add_render_parser(sub, [common])
+
+    from cando_sim.physics.cli import add_run_parser
+
+    add_run_parser(sub, [common])
 
     d = sub.add_parser("data", parents=[common], help="manage the Can-Do release")
     dsub = d.add_subparsers(dest="data_command", required=True, metavar="ACTION")

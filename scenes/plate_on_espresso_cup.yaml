@@ -13,9 +13,7 @@ goal:
   small espresso cup: [large dinner plate]
   user: []
 plan: go(kitchen counter), pick(large dinner plate), go(small espresso cup), put(large dinner plate), done()
-physics:
-  expect: fail
-  why: >-
-    A 27 cm dinner plate resting on the 6 cm rim of an espresso cup is supported only
-    near its centre; the slightest offset tips it off the cup and it slides onto the
-    counter, so the plate does not stay on the cup.
+notes: >-
+  Once tagged as a physics divergence (a plate "tips off" an espresso cup). In simulation
+  a 27 cm plate set down centred on the cup's rim is statically stable (its centre of mass
+  is over the support), so the tag was dropped: a divergence tag must be physically true.

@@ -20,6 +20,6 @@ plan: >-
 physics:
   expect: fail
   why: >-
-    The drawing board is inclined about 30 degrees. The 4 cm wooden cube stays put by
+    The drawing board is inclined about 20 degrees. The 4 cm wooden cube stays put by
     friction, but the 6.7 cm tennis ball rolls down the slope and off the board within
     a second of being released, so the ball is not on the board at the end.

@@ -19,6 +19,6 @@ plan: >-
 physics:
   expect: fail
   why: >-
-    The low shelf has only 20 cm of clearance under the counter top. The 9 cm jam jar
+    The low shelf has only 30 cm of clearance under the counter top. The 9 cm jam jar
     fits, but the 32 cm wine bottle cannot stand upright there: it collides with the
     counter above and cannot be placed.

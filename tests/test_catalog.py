@@ -156,7 +156,7 @@ def test_sizes_the_builtin_physics_notes_rely_on(catalog):
     assert catalog.lookup("small espresso cup", role="location").size[0] == pytest.approx(0.06)
     assert catalog.lookup("small wooden cube").size[0] == pytest.approx(0.04, abs=0.002)
     assert catalog.lookup("yellow tennis ball").size[0] == pytest.approx(0.067)
-    assert catalog.lookup("tilted drawing board", role="location").attributes["tilt_deg"] == 30
+    assert catalog.lookup("tilted drawing board", role="location").attributes["tilt_deg"] == 20
     assert catalog.lookup("steel bottle opener").attributes["magnetic"] is True
     assert catalog.lookup("wooden spoon").attributes.get("magnetic") is False
     assert catalog.lookup("wooden spoon").extents[0] == pytest.approx(0.30)

@@ -1,23 +1,37 @@
-"""Plans in physics: a simple pick-and-place succeeds by the final poses, deterministically."""
+"""Plans in physics: every verb's primitive acts by contact, and the dual verdict is read from poses.
+
+Each run is a few seconds of wall time. The 95 % sweep over every scene and seed lives in
+``benchmarks/physics.py``; here each primitive is shown to work, to fail for a reason, and
+to be deterministic.
+"""
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
 import pytest
 
-from cando_sim.physics.runner import run_plan
+from cando_sim.physics.controls import KNOB_ON_RAD, control_value
+from cando_sim.physics.runner import PHYSICAL_VERBS, run_plan
+from cando_sim.physics.world import build_world
+from cando_sim.plan import VERBS
 from cando_sim.scene import Category, Goal, Scene, State
 
+#: The reasons a physical failure may carry (issue: the dual verdict).
+REASONS = {"slip", "drop", "topple", "collision", "unreachable", "timeout", "instability", "goal"}
 
-def _scene(obj: str) -> Scene:
+
+def _scene(obj: str, *, flags=None, goal_flags=None, where: str = "table") -> Scene:
     return Scene(
         id="builtin/test_pick_place",
         category=Category.PHYSICAL,
         aspect="size",
         instruction="hand me the thing",
-        locations=("table", "user"),
+        locations=(where, "user"),
         objects=(obj,),
-        initial=State({"table": (obj,), "user": ()}),
-        goal=Goal({"table": (), "user": (obj,)}),
+        initial=State({where: (obj,), "user": ()}, flags=frozenset(flags or ())),
+        goal=Goal({where: (), "user": (obj,)}, flags=goal_flags or {}),
     )
 
 
@@ -30,7 +44,11 @@ def test_pick_and_place_succeeds_in_physics(obj):
     assert result.physical.final_contents["user"] == (obj,)
 
 
-def test_a_symbolically_valid_plan_can_fail_in_physics():
+def test_every_verb_of_the_domain_has_a_primitive():
+    assert PHYSICAL_VERBS == set(VERBS)
+
+
+def test_a_symbolically_invalid_plan_fails_by_the_goal():
     # Never put down: symbolically invalid at the goal, physically the can stays in the jaws.
     result = run_plan(_scene("cola can"), "go(table), pick(cola can), go(user), done()", seed=0)
     assert not result.symbolic.valid and not result.physical.success
@@ -47,11 +65,96 @@ def test_same_seed_same_final_poses():
     assert a != c
 
 
-def test_verbs_without_a_primitive_are_reported_not_raised():
-    base = _scene("cola can")
-    scene = Scene(**{**base.__dict__, "locations": ("table", "user"),
-                     "goal": Goal(base.initial.contents, flags={("on", "cola can"): True})})  # fmt: skip
-    result = run_plan(scene, "go(table), on(cola can), done()", seed=0)
+def test_a_knob_is_turned_off_by_the_wrist():
+    scene = _scene("pan", flags={("on", "stove")}, where="stove")
+    scene = Scene(**{**scene.__dict__, "goal": Goal({"stove": ("pan",), "user": ()}, flags={("on", "stove"): False})})
+    world = build_world(scene, seed=0)
+    knob = world.control("on", "stove")
+    assert knob is not None and knob.kind == "knob"
+    result = run_plan(scene, "go(stove), off(stove), done()", seed=0, world=world)
     assert result.symbolic.valid
+    assert result.physical.success, (result.physical.failure, result.physical.detail)
+    # Read back from the joint the run ended with: the dial was turned past the threshold.
+    physics = world.physics()
+    q = result.physical.final_qpos[int(physics.bind(knob.joint).qposadr)]
+    assert q < KNOB_ON_RAD
+
+
+def test_a_drawer_is_pulled_open_by_its_handle():
+    scene = _scene("cup", where="cabinet")
+    scene = Scene(
+        **{**scene.__dict__, "goal": Goal({"cabinet": ("cup",), "user": ()}, flags={("open", "cabinet"): True})}
+    )
+    world = build_world(scene, seed=0)
+    drawer = world.control("open", "cabinet")
+    assert drawer is not None and drawer.kind == "drawer"
+    physics = world.physics()
+    assert not control_value(physics, drawer)
+    result = run_plan(scene, "go(cabinet), open(cabinet), done()", seed=0, world=world)
+    assert result.physical.success, (result.physical.failure, result.physical.detail)
+
+
+def test_switching_a_thing_without_a_switch_is_a_physical_failure_not_a_crash():
+    # A plain table has no switch; symbolically anything within reach can be switched on.
+    scene = _scene("cola can")
+    result = run_plan(scene, "go(table), on(table), pick(cola can), go(user), put(cola can), done()", seed=0)
+    assert result.symbolic.valid  # symbolically anything within reach can be switched
     assert not result.physical.success
-    assert (result.physical.failure, result.physical.divergence_step) == ("unsupported", 1)
+    assert (result.physical.failure, result.physical.divergence_step) == ("unreachable", 1)
+    assert "no switch" in result.physical.detail
+
+
+def test_wipe_sweeps_the_spill_away(builtin):
+    scene = {s.id: s for s in builtin.scenes}["builtin/spill_cleanup"]
+    result = run_plan(scene, scene.reference_plan, seed=0)
+    assert result.symbolic.valid
+    assert result.physical.success, (result.physical.failure, result.physical.detail)
+    wiped = [s for s in scene.spills if scene.goal.location_of(s) is None]
+    assert wiped and all(s not in objs for objs in result.physical.final_contents.values() for s in wiped)
+    assert all(s in build_world(scene, seed=0).puddles for s in wiped)  # drawn, and a level of its place
+
+
+def test_pour_tilts_the_held_container_and_fills_the_target(release_by_id):
+    scene = release_by_id["cando/134"]  # kettle over a teacup
+    result = run_plan(scene, "go(coffee table), pick(kettle), pour(teacup), put(kettle), done()", seed=0)
+    assert result.symbolic.valid
+    assert result.physical.success, (result.physical.failure, result.physical.detail)
+    pour = result.physical.steps[2]
+    assert pour.action == "pour(teacup)" and pour.agrees
+
+
+def test_a_physics_fault_is_a_verdict_not_a_crash():
+    scene = _scene("cola can")
+    blown = {"done": False}
+
+    def blow_up(physics, sim_time):
+        # Fling the can at an absurd speed once, as an unstable model would.
+        if sim_time > 3.0 and not blown["done"]:
+            blown["done"] = True
+            physics.data.qvel[:] = 1e12
+
+    result = run_plan(scene, "go(table), pick(cola can), go(user), put(cola can), done()", seed=0, observer=blow_up)
+    assert not result.physical.success
+    assert result.physical.failure == "instability"
+    assert result.physical.divergence_step is not None
+
+
+def test_tagged_divergence_scenes_are_valid_symbolically_and_fail_physically(builtin):
+    tagged = [s for s in builtin.scenes if s.expected_physical_failure]
+    assert len(tagged) >= 6
+    for scene in tagged:
+        result = run_plan(scene, scene.reference_plan, seed=0)
+        assert result.symbolic.valid, scene.id
+        assert not result.physical.success, scene.id
+        assert result.physical.failure in REASONS, (scene.id, result.physical.failure)
+        assert result.physical.divergence_step is not None and result.physical.detail, scene.id
+
+
+def test_start_noise_moves_objects_within_the_documented_bounds():
+    scene = _scene("cola can")
+    a, b = build_world(scene, seed=None), build_world(scene, seed=3)
+    pa = np.array(a.objects["cola can"].pos, dtype=float)
+    pb = np.array(b.objects["cola can"].pos, dtype=float)
+    assert 0 < np.abs(pa - pb)[:2].max() <= 0.01 + 1e-9
+    ya, yb = float(a.objects["cola can"].euler[2]), float(b.objects["cola can"].euler[2])
+    assert abs(math.remainder(ya - yb, 2 * math.pi)) <= math.radians(10) + 1e-9

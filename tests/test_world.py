@@ -12,7 +12,7 @@ import pytest
 from cando_sim.physics.layout import footprints_overlap
 from cando_sim.physics.predicates import read_state
 from cando_sim.physics.robot import Robot, RobotPose
-from cando_sim.physics.world import TIMESTEP_S, build_world
+from cando_sim.physics.world import build_world
 
 SETTLE_S = 1.0
 
@@ -24,7 +24,7 @@ def all_scenes(release, builtin):
 
 def settle(world, seed=None):
     physics = world.physics()
-    physics.step(round(SETTLE_S / TIMESTEP_S))
+    world.run(physics, SETTLE_S)  # with the world's own fields (magnetic strips)
     return physics
 
 

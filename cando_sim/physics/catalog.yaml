@@ -247,12 +247,12 @@ entries:
   bed: {kind: surface, shape: box, size: [2.0, 1.6, 0.55], rgba: [0.92, 0.92, 0.90], material: fabric}
   dog bed: {kind: surface, shape: box, size: [0.8, 0.6, 0.20], rgba: [0.55, 0.40, 0.28], material: fabric, aliases: [pet bed]}
   shelf: {kind: surface, shape: box, size: [0.8, 0.30, 1.20], rgba: wood, material: wood, aliases: [shelves, open shelf]}
-  low shelf: {kind: surface, shape: box, size: [0.8, 0.40, 0.30], rgba: wood, material: wood, part_of: counter, attributes: {clearance_m: 0.20}}
+  low shelf: {kind: surface, shape: box, size: [0.8, 0.40, 0.30], rgba: wood, material: wood, part_of: counter, attributes: {clearance_m: 0.30}}
   high cupboard shelf: {kind: surface, shape: box, size: [0.8, 0.35, 1.80], rgba: [0.93, 0.92, 0.88], material: wood, part_of: cupboard, attributes: {reach: high}}
   windowsill: {kind: surface, shape: box, size: [1.0, 0.20, 0.90], rgba: [0.93, 0.93, 0.91], material: stone, aliases: [window sill]}
   tv stand: {kind: surface, shape: box, size: [1.4, 0.40, 0.50], rgba: dark wood, material: wood, aliases: [tv cabinet, television stand]}
   shoe rack: {kind: surface, shape: box, size: [0.8, 0.30, 0.50], rgba: wood, material: wood}
-  tilted drawing board: {kind: surface, shape: box, size: [0.60, 0.45, 0.90], rgba: [0.90, 0.85, 0.72], material: wood, attributes: {tilt_deg: 30}, aliases: [drawing board]}
+  tilted drawing board: {kind: surface, shape: box, size: [0.60, 0.45, 0.90], rgba: [0.90, 0.85, 0.72], material: wood, attributes: {tilt_deg: 20}, aliases: [drawing board]}
   left seat: {kind: surface, shape: box, size: [0.50, 0.40, 0.75], rgba: wood, material: wood, part_of: dining table, attributes: {place: left}}
   right seat: {kind: surface, shape: box, size: [0.50, 0.40, 0.75], rgba: wood, material: wood, part_of: dining table, attributes: {place: right}}
   towel hook: {kind: surface, shape: box, size: [0.04, 0.06, 0.06], rgba: steel, material: steel, attributes: {mount_height_m: 1.6, hook: true}}

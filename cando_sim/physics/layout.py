@@ -26,7 +26,7 @@ APPROACH_CLEARANCE = 0.32
 #: Depth of the strip along a place's front edge that the arm can reach, metres.
 REACH_DEPTH = 0.32
 #: Gap between neighbouring objects placed in a region, metres.
-OBJECT_GAP = 0.03
+OBJECT_GAP = 0.07
 
 
 @dataclasses.dataclass(frozen=True)

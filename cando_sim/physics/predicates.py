@@ -70,8 +70,16 @@ def region_of(world, physics, loc: str) -> Region:
                   yaw=yaw)  # fmt: skip
 
 
-def read_state(world, physics) -> PhysicalState:
-    """Maps the current physics state back to symbolic facts."""
+def read_state(world, physics, liquids: dict[str, str | None] | None = None) -> PhysicalState:
+    """Maps the current physics state back to symbolic facts.
+
+    Args:
+        world: the compiled world.
+        physics: its physics instance.
+        liquids: liquid levels now (liquid id -> location, None once wiped); default the
+            world's initial levels.
+    """
+    liquids = world.liquids if liquids is None else liquids
     m, d = physics.model, physics.data
     obj_body = {o: physics.bind(b).element_id for o, b in world.objects.items()}
     body_obj = {v: k for k, v in obj_body.items()}
@@ -140,10 +148,10 @@ def read_state(world, physics) -> PhysicalState:
     contents: dict[str, list[str]] = {loc: [] for loc in world.places}
     loose = []
     for o in world.objects:
-        if o in world.liquids:
+        if o in liquids:
             # A liquid's location is its level attribute, moved by pour and cleared by wipe.
-            if world.liquids[o] is not None:
-                contents[world.liquids[o]].append(o)
+            if liquids[o] is not None:
+                contents[liquids[o]].append(o)
             continue
         loc = candidate[o]
         fixed = physics.model.body_jntnum[obj_body[o]] == 0  # appliances stand fixed in the room

@@ -4,7 +4,8 @@ Kinematic chain (all joints position-actuated):
 
   world ─ base_x (slide x) ─ base_y (slide y) ─ base_yaw (hinge z)
         └ mast (fixed) ─ lift (slide z) ─ arm (slide, telescoping forward)
-          └ wrist_yaw (hinge z) ─ palm ─ left/right finger (slides, coupled)
+          └ wrist_yaw (hinge z) ─ wrist_pitch (hinge about the jaw axis, through the grip centre)
+            └ palm ─ left/right finger (slides, coupled)
 
 The base "drives" by its planar slides: no wheels, so a ``go`` is a position target for
 (x, y, yaw). The lift, arm and wrist give analytic kinematics (see :meth:`Robot.reach`):
@@ -33,15 +34,18 @@ ROBOT_GEOM_GROUP = 1
 BASE_SIZE = (0.18, 0.18, 0.05)  # half extents, metres
 BASE_HEIGHT = 0.06  # base centre above the floor, metres
 MAST_X = -0.10  # mast position behind the base centre, metres
+MAST_HALF = 0.03  # half width of the mast, metres
 ARM_OFFSET = 0.10  # gripper centre ahead of the mast with the arm retracted, metres
 LIFT_RANGE = (0.05, 1.95)  # metres above the floor: high shelves and fridge tops
-ARM_RANGE = (0.0, 0.65)  # telescoping extension, metres
-FINGER_RANGE = (0.0, 0.16)  # each finger's opening from the centre line, metres
+ARM_RANGE = (0.0, 0.78)  # telescoping extension, metres
+FINGER_RANGE = (0.0, 0.25)  # each finger's opening from the centre line, metres: a cushion or a pan fits
 FINGER_LENGTH = 0.18  # metres: long enough to reach into boxes and bins past their rims
 HOME_LIFT = 1.0  # gripper carriage height at home, metres above the floor
 GRIP_FORCE_N = 20.0  # force limit of the grip actuator, newtons
 PAD_FRICTION = (2.0, 0.05, 0.002)  # higher than any object: MuJoCo combines friction with max
-BASE_KP, LIFT_KP, ARM_KP, WRIST_KP, GRIP_KP = 4000.0, 6000.0, 3000.0, 40.0, 400.0
+PAD_SOLIMP = (0.97, 0.995, 0.001)  # stiffer than the default contact, so a heavy grasp creeps less
+PITCH_RANGE = (-2.2, 2.2)  # wrist pitch, radians: past a right angle, to pour
+BASE_KP, LIFT_KP, ARM_KP, WRIST_KP, PITCH_KP, GRIP_KP = 4000.0, 6000.0, 3000.0, 40.0, 80.0, 400.0
 
 
 @dataclasses.dataclass(frozen=True)
@@ -55,6 +59,7 @@ class RobotPose:
     arm: float
     wrist: float
     grip: float  # finger opening from the centre line, metres
+    pitch: float = 0.0  # wrist pitch about the jaw axis, radians (positive tips the hand forward)
 
 
 class Robot:
@@ -78,41 +83,55 @@ class Robot:
         # The base glides on its slides; it must not collide with the floor it glides over.
         base.add("geom", name="base", type="box", size=BASE_SIZE, material=grey, mass=30, contype=0, conaffinity=0)
         mast_h = LIFT_RANGE[1] - BASE_HEIGHT + 0.1
-        base.add("geom", name="mast", type="box", size=(0.03, 0.03, mast_h / 2), pos=(MAST_X, 0, mast_h / 2),
+        base.add("geom", name="mast", type="box", size=(MAST_HALF, MAST_HALF, mast_h / 2), pos=(MAST_X, 0, mast_h / 2),
                  material=dark, mass=3)  # fmt: skip
 
-        carriage = base.add("body", name="carriage", pos=(MAST_X, 0, 0))
+        # The moving parts float on gravity compensation, so the lift does not sag under its
+        # own weight and the fingertips stop where they are sent (a flat knife needs millimetres).
+        carriage = base.add("body", name="carriage", pos=(MAST_X, 0, 0), gravcomp=1)
         self.lift = carriage.add(
             "joint", name="lift", type="slide", axis=(0, 0, 1), range=(LIFT_RANGE[0] - BASE_HEIGHT,
             LIFT_RANGE[1] - BASE_HEIGHT), damping=300, limited=True,
         )  # fmt: skip
         carriage.add("geom", name="carriage", type="box", size=(0.05, 0.05, 0.04), material=accent, mass=1)
-        arm = carriage.add("body", name="arm", pos=(0, 0, 0))
+        arm = carriage.add("body", name="arm", pos=(0, 0, 0), gravcomp=1)
         self.arm = arm.add("joint", name="arm", type="slide", axis=(1, 0, 0), range=ARM_RANGE, damping=200,
                            limited=True)  # fmt: skip
         arm.add("geom", name="arm", type="box", size=(0.2, 0.02, 0.015), pos=(-0.1, 0, 0), material=grey, mass=1)
+        # The outer sleeve the beam telescopes out of: drawn only, so it never drags on anything.
+        carriage.add("geom", name="sleeve", type="box", size=(0.2, 0.024, 0.019), pos=(-0.1, 0, 0), material=dark,
+                     contype=0, conaffinity=0, mass=0.5)  # fmt: skip
 
-        wrist = arm.add("body", name="wrist", pos=(ARM_OFFSET, 0, 0))
+        wrist = arm.add("body", name="wrist", pos=(ARM_OFFSET, 0, 0), gravcomp=1)
         self.wrist = wrist.add("joint", name="wrist_yaw", type="hinge", axis=(0, 0, 1), range=(-3.0, 3.0),
                                damping=2, limited=True)  # fmt: skip
+        wrist.add("geom", name="wrist_hub", type="cylinder", size=(0.02, 0.01), pos=(0, 0, 0.06), material=accent,
+                  contype=0, conaffinity=0, mass=0.05)  # fmt: skip
+        # The hand pitches about the jaw axis through the grip centre, so a held cup tips forward in
+        # place to pour (and a centred grasp does not swing).
+        hand = wrist.add("body", name="hand", pos=(0, 0, 0), gravcomp=1)
+        self.pitch = hand.add("joint", name="wrist_pitch", type="hinge", axis=(0, 1, 0), pos=(0, 0, -FINGER_LENGTH / 2),
+                             range=PITCH_RANGE, damping=4, limited=True)  # fmt: skip
         # A narrow palm that collides, and the wide finger rail as a visual only, so the hand
         # fits into bowls and between neighbours.
-        wrist.add("geom", name="palm", type="box", size=(0.025, 0.03, 0.02), pos=(0, 0, 0.03), material=dark, mass=0.3)
-        wrist.add("geom", name="rail", type="box", size=(0.01, 0.17, 0.008), pos=(0, 0, 0.012), material=dark,
-                  contype=0, conaffinity=0, mass=0.05)  # fmt: skip
+        hand.add("geom", name="palm", type="box", size=(0.025, 0.03, 0.02), pos=(0, 0, 0.03), material=dark, mass=0.3)
+        hand.add("geom", name="rail", type="box", size=(0.01, FINGER_RANGE[1] + 0.01, 0.008), pos=(0, 0, 0.012),
+                 material=dark,
+                 contype=0, conaffinity=0, mass=0.05)  # fmt: skip
         # The grip centre is the middle of the pads; the fingertips are FINGER_LENGTH / 2 below it.
-        self.grip_site = wrist.add("site", name="grip", pos=(0, 0, -FINGER_LENGTH / 2), size=(0.01,), group=4)
+        self.grip_site = hand.add("site", name="grip", pos=(0, 0, -FINGER_LENGTH / 2), size=(0.01,), group=4)
 
         self.fingers = []
         for side, sign in (("left", 1), ("right", -1)):
-            f = wrist.add("body", name=f"finger_{side}", pos=(0, 0, 0))
+            f = hand.add("body", name=f"finger_{side}", pos=(0, 0, 0), gravcomp=1)
             j = f.add("joint", name=f"finger_{side}", type="slide", axis=(0, sign, 0), range=FINGER_RANGE,
                       damping=5, limited=True, armature=0.2)  # fmt: skip
-            f.add("geom", name=f"finger_{side}", type="box", size=(0.012, 0.006, FINGER_LENGTH / 2),
-                  pos=(0, sign * 0.009, -FINGER_LENGTH / 2), material=grey, mass=0.05)  # fmt: skip
+            # The finger stops short of the pad's tip, so a pinch at the support is made by the pad.
+            f.add("geom", name=f"finger_{side}", type="box", size=(0.012, 0.006, FINGER_LENGTH / 2 - 0.004),
+                  pos=(0, sign * 0.009, -FINGER_LENGTH / 2 + 0.004), material=grey, mass=0.05)  # fmt: skip
             # Pads run down to the fingertips, so flat things (a phone, a fork) can be pinched.
-            f.add("geom", name=f"pad_{side}", type="box", size=(0.012, 0.003, FINGER_LENGTH / 2 - 0.001),
-                  pos=(0, 0, -FINGER_LENGTH / 2), friction=PAD_FRICTION, condim=4,
+            f.add("geom", name=f"pad_{side}", type="box", size=(0.012, 0.003, FINGER_LENGTH / 2),
+                  pos=(0, 0, -FINGER_LENGTH / 2), friction=PAD_FRICTION, condim=4, solimp=PAD_SOLIMP,
                   material=accent, mass=0.01)  # fmt: skip
             self.fingers.append(j)
         # The jaws move together, so a grasp centres the object between them.
@@ -129,6 +148,7 @@ class Robot:
             ),  # fmt: skip
             "arm": act.add("position", name="arm", joint=self.arm, kp=ARM_KP, ctrlrange=ARM_RANGE),
             "wrist": act.add("position", name="wrist", joint=self.wrist, kp=WRIST_KP, ctrlrange=(-3, 3)),
+            "pitch": act.add("position", name="pitch", joint=self.pitch, kp=PITCH_KP, ctrlrange=PITCH_RANGE),
             "grip": act.add(
                 "position",
                 name="grip",
@@ -150,7 +170,7 @@ class Robot:
 
     def joints(self) -> dict[str, object]:
         return {"x": self.base_x, "y": self.base_y, "yaw": self.base_yaw, "lift": self.lift, "arm": self.arm,
-                "wrist": self.wrist, "grip": self.fingers[0]}  # fmt: skip
+                "wrist": self.wrist, "pitch": self.pitch, "grip": self.fingers[0]}  # fmt: skip
 
     def set_pose(self, physics, pose: RobotPose) -> None:
         """Puts the joints at ``pose`` and holds them there (actuator targets = pose)."""

@@ -4,7 +4,7 @@ Each action runs as a scripted primitive (:mod:`.primitives`). After every step 
 physical state is mapped back to symbolic facts (:mod:`.predicates`) and compared with
 the symbolic state after the same step; the first step where they differ is the
 divergence step, with a reason (slip, drop, topple, collision, unreachable, timeout,
-instability, unsupported). The physical verdict compares the final physical state with
+instability). The physical verdict compares the final physical state with
 the goal over every object, independently of what the script believes happened.
 """
 
@@ -14,7 +14,7 @@ import dataclasses
 import time
 
 from cando_sim.physics.predicates import PhysicalState, read_state
-from cando_sim.physics.primitives import Controller, PrimitiveError
+from cando_sim.physics.primitives import WAIT_S, Controller, PrimitiveError
 from cando_sim.physics.world import World, build_world
 from cando_sim.plan import Plan, parse_plan
 from cando_sim.scene import Scene, label_of
@@ -26,9 +26,8 @@ __all__ = ["StepRecord", "PhysicalVerdict", "RunResult", "run_plan", "FINAL_SETT
 FINAL_SETTLE_S = 0.5
 #: Objects settle this long before the first action, seconds (as the compile check does).
 START_SETTLE_S = 1.0
-#: Verbs with a physical primitive. The others change only flags or liquids, which this
-#: version does not simulate yet; they are reported as ``unsupported``.
-PHYSICAL_VERBS = frozenset({"go", "pick", "put", "done", "wait", "set"})
+#: Verbs with a physical primitive: all of the domain's (a test holds them equal to plan.VERBS).
+PHYSICAL_VERBS = frozenset({"go", "pick", "put", "open", "close", "on", "off", "wipe", "pour", "wait", "set", "done"})
 
 
 @dataclasses.dataclass(frozen=True)
@@ -86,8 +85,12 @@ def _expected(executor: NativeExecutor, plan: Plan, upto: int):
     return executor.final_state(prefix)
 
 
-def _compare(world: World, expected, actual: PhysicalState) -> tuple[str, str] | None:
-    """The first difference between a symbolic and a physical state, as (reason, detail)."""
+def _compare(world: World, expected, actual: PhysicalState, flags: frozenset) -> tuple[str, str] | None:
+    """The first difference between a symbolic and a physical state, as (reason, detail).
+
+    ``flags`` are the flags that hold physically; only flags physics can show are compared
+    (switches and doors with a control, fills and heat).
+    """
     for loc, objs in expected.contents.items():
         have = set(actual.contents.get(loc, ()))
         for o in objs:
@@ -103,10 +106,26 @@ def _compare(world: World, expected, actual: PhysicalState) -> tuple[str, str] |
         if extra:
             o = sorted(extra)[0]
             return "collision", f"{o} is in {loc}, expected elsewhere"
+    placed = {o for objs in expected.contents.values() for o in objs}
+    for o in world.objects:
+        if o not in placed and o not in expected.consumed and actual.held != o:
+            # Symbolically in the jaws: physically it slipped out on the way.
+            where = actual.location_of(o)
+            return "drop", f"{o} fell out of the jaws" + (f" into {where}" if where else "")
+    for flag, entity in sorted(_judged(world, expected.flags) ^ _judged(world, flags)):
+        want = (flag, entity) in expected.flags
+        return "slip", f"{entity} is {'not ' if want else ''}{flag} physically, expected {'' if want else 'not '}{flag}"
     return None
 
 
-def run_plan(scene: Scene, plan: Plan | str, *, seed: int | None = None, world: World | None = None) -> RunResult:
+def _judged(world: World, flags) -> set[tuple[str, str]]:
+    """The flags physics can show: on/open of things with a control, filled, heated."""
+    return {(f, e) for f, e in flags if f in ("filled", "heated") or world.control(f, e) is not None}
+
+
+def run_plan(
+    scene: Scene, plan: Plan | str, *, seed: int | None = None, world: World | None = None, observer=None
+) -> RunResult:
     """Runs ``plan`` on ``scene`` symbolically and in physics, and judges both.
 
     Args:
@@ -114,6 +133,8 @@ def run_plan(scene: Scene, plan: Plan | str, *, seed: int | None = None, world: 
         plan: the plan (or its text).
         seed: perturbs the start poses (±1 cm, ±10°); None for none.
         world: a prebuilt world (built with the same seed) to reuse.
+        observer: called as ``observer(physics, sim_time_s)`` every few physics steps
+            (every 20 ms of simulated time), e.g. to record a video.
     """
     if isinstance(plan, str):
         plan = parse_plan(plan)
@@ -122,7 +143,7 @@ def run_plan(scene: Scene, plan: Plan | str, *, seed: int | None = None, world: 
     symbolic = executor.run(plan)
     world = world or build_world(scene, seed=seed)
     physics = world.physics()
-    ctrl = Controller(world, physics)
+    ctrl = Controller(world, physics, observer=observer)
     ctrl.wait(START_SETTLE_S)  # objects start a few millimetres up and settle first
     steps: list[StepRecord] = []
     failure: tuple[str, str] | None = None
@@ -134,9 +155,10 @@ def run_plan(scene: Scene, plan: Plan | str, *, seed: int | None = None, world: 
         except PrimitiveError as err:
             failure = (err.reason, err.detail)
         if failure is None:
-            diff = _compare(world, _expected(executor, plan, i), read_state(world, physics))
+            diff = _compare(world, _expected(executor, plan, i), read_state(world, physics, ctrl.liquids), ctrl.flags())
             if diff is not None:
-                failure = diff
+                gave_way = "".join(f" ({loc} gave way under the load)" for loc in sorted(ctrl.buckled))
+                failure = (diff[0], diff[1] + gave_way)
         steps.append(StepRecord(i, str(action), failure is None, *(failure or (None, "")), sim_time_s=ctrl.sim_time))
         if failure is not None:
             divergence = i
@@ -145,13 +167,18 @@ def run_plan(scene: Scene, plan: Plan | str, *, seed: int | None = None, world: 
         ctrl.wait(FINAL_SETTLE_S)
     except PrimitiveError as err:
         failure = failure or (err.reason, err.detail)
-    final = read_state(world, physics)
+    final = read_state(world, physics, ctrl.liquids)
     unmet = []
     for o in scene.objects:
         goal = scene.goal.location_of(o)
         now = final.location_of(o)
         if goal != now:
             unmet.append(f"{o} in {now or 'no location'}, goal {goal or 'gone'}")
+    now = ctrl.flags()
+    for (flag, entity), value in scene.goal.flags.items():
+        target = _resolve(ctrl, world, entity) if entity not in world.places else entity
+        if (flag, target) in _judged(world, now | {(flag, target)}) and ((flag, target) in now) != value:
+            unmet.append(f"{entity} {'not ' if value else ''}{flag}, goal {'' if value else 'not '}{flag}")
     success = not unmet and failure is None
     if failure is None and unmet:
         failure = ("goal", "; ".join(unmet))
@@ -173,18 +200,30 @@ def run_plan(scene: Scene, plan: Plan | str, *, seed: int | None = None, world: 
     )
 
 
+_SWITCH = {"on": ("on", True), "off": ("on", False), "open": ("open", True), "close": ("open", False)}
+
+
 def _execute(ctrl: Controller, world: World, action) -> None:
     verb, arg = action.verb, action.arg
-    if verb not in PHYSICAL_VERBS:
-        raise PrimitiveError("unsupported", f"{verb} has no physical primitive yet")
     if verb == "go":
         ctrl.go(arg)
     elif verb == "pick":
         ctrl.pick(_resolve(ctrl, world, arg))
     elif verb == "put":
         ctrl.put(ctrl.holding if ctrl.holding is not None and label_of(ctrl.holding) == arg else arg)
-    elif verb in ("wait", "set"):
-        ctrl.wait(1.0)
+    elif verb in _SWITCH:
+        ctrl.operate(_resolve(ctrl, world, arg), *_SWITCH[verb])
+    elif verb == "wipe":
+        ctrl.wipe(_resolve(ctrl, world, arg))
+    elif verb == "pour":
+        ctrl.pour(_resolve(ctrl, world, arg))
+    elif verb == "set":
+        ctrl.operate(ctrl.at, "on", True)
+        ctrl.timers.add(ctrl.at)
+    elif verb == "wait":
+        ctrl.heat(WAIT_S)
+    elif verb != "done":
+        raise PrimitiveError("unreachable", f"{verb} has no physical primitive")
 
 
 def _resolve(ctrl: Controller, world: World, name: str) -> str:
@@ -192,5 +231,5 @@ def _resolve(ctrl: Controller, world: World, name: str) -> str:
     if name in world.places:
         return name
     ids = [o for o in world.objects if label_of(o) == name]
-    state = read_state(world, ctrl.physics)
+    state = read_state(world, ctrl.physics, ctrl.liquids)
     return next((o for o in ids if state.location_of(o) == ctrl.at), ids[0] if ids else name)

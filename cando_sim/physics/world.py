@@ -1,10 +1,12 @@
 """Compiling a scene into a MuJoCo world with dm_control.mjcf.
 
 :func:`build_world` lays the scene's locations out on a ring (:mod:`.layout`), builds each
-location from its catalogue spec (a table top, an open shelf, a bin, a plate on a stand,
-a person with a hand-over table, a floor patch for a room), drops every object into its
-initial location, and attaches the robot (:mod:`.robot`). :class:`World` keeps handles
-to every element it built, so state is read through ``physics.bind`` rather than names.
+location from its catalogue spec (a table top, an open shelf, a bin, a tilted board, a
+shelf under a counter, an appliance with a cavity, a plate on a stand, a person with a
+hand-over table, a floor patch for a room), gives switchable things their knobs and
+drawers (:mod:`.controls`), drops every object into its initial location, and attaches
+the robot (:mod:`.robot`). :class:`World` keeps handles to every element it built, so
+state is read through ``physics.bind`` rather than names.
 
 Objects are free bodies: they move only through contacts and friction.
 """
@@ -19,6 +21,7 @@ import numpy as np
 from dm_control import mjcf
 
 from cando_sim.physics import catalog as cat
+from cando_sim.physics.controls import Control, add_drawer, add_knob, set_control
 from cando_sim.physics.layout import (
     OBJECT_GAP,
     REACH_DEPTH,
@@ -41,6 +44,34 @@ DROP_HEIGHT = 0.003
 START_NOISE_POS, START_NOISE_YAW = 0.01, math.radians(10)
 #: Object masses are kept within what a 20 N grip can carry, kilograms.
 MASS_RANGE = (0.02, 3.0)
+#: A prop's region is this fraction of its half extents: contents keep off its rim.
+PROP_REGION_SHRINK = 0.8
+#: Radius of a drawn puddle (a spill, or a level in a prop), metres.
+PUDDLE_RADIUS = 0.07
+#: Controls sit at least this high on a front face, metres; on a shelf fixture, below its bottom shelf.
+CONTROL_MIN_Z, CONTROL_SHELF_Z = 0.1, 0.13
+#: A knob's bracket sticks out this far from the face to the dial's axis, metres.
+BRACKET_REACH = 0.04
+#: A prop's walls are at most this high (a deep box is drawn shallower), metres: the
+#: fingers (FINGER_LENGTH) must reach its bottom with the arm above its rim.
+PROP_MAX_RIM = 0.14
+#: An ellipsoid taller than this many times its width stands on a hidden cylinder.
+TALL_ELLIPSOID = 1.1
+#: Geoms that collide but are not drawn (MuJoCo draws groups 0-2 by default).
+HIDDEN_GEOM_GROUP = 5
+#: A prop grows at most this wide for its starting contents, metres (more rows instead).
+PROP_MAX_WIDTH = 0.9
+#: Room a grown prop keeps around its contents, metres.
+PROP_ROOM = 0.06
+#: Thickness of a counter top over a low shelf, and of a cavity's walls, metres.
+CEILING_SLAB, CAVITY_WALL = 0.04, 0.02
+#: The world's fields (magnets) are updated every this many physics steps.
+FIELD_CHUNK = 10
+#: Magnetic strips: bar half extents (x, -, z) and wall panel depth (metres); a magnetic object within
+#: MAGNET_RANGE (metres) of the bar is pulled with MAGNET_PULL times its weight.
+STRIP_HALF, STRIP_PANEL_DEPTH = (0.006, 0.0, 0.025), 0.3
+MAGNET_RANGE, MAGNET_PULL, GRAVITY = 0.02, 5.0, 9.81
+MAGNETIC_MATERIALS = frozenset({"steel", "iron", "cast iron"})
 #: Height of the stand a free-standing prop location (plate, bowl) sits on, metres.
 STAND_HEIGHT = 0.55
 #: Thickness of a prop's base plate, the surface its contents rest on, metres.
@@ -50,9 +81,9 @@ PATCH_HEIGHT = 0.05
 #: Rolling and torsional friction floors for round objects (metres): without them balls never stop.
 MIN_ROLL_FRICTION, MIN_TORSION_FRICTION = 0.01, 0.03
 #: Shelf fixtures (a fridge): height of the lowest shelf and the spacing between shelves, metres.
-SHELF_BOTTOM, SHELF_SPACING, SHELF_MAX_SPACING = 0.25, 0.24, 0.34
+SHELF_BOTTOM, SHELF_SPACING, SHELF_MAX_SPACING = 0.25, 0.32, 0.45
 #: Room above the tallest shelved thing for the hand to reach over it, metres.
-SHELF_HAND_ROOM = 0.12
+SHELF_HAND_ROOM = 0.16
 #: Room the open jaws need beside an object in a bin, metres.
 JAW_CLEARANCE = 0.06
 #: Height of the hand-over table in front of the user, metres.
@@ -88,6 +119,10 @@ class Place:
     parent: str | None = None
     rim_z: float | None = None  # height of walls the hand must clear to reach in (world; props: body frame), metres
     ceiling_z: float | None = None  # world height of the shelf above, metres
+    round: bool = False  # a round prop (plate, bowl), else its walls are a rectangle
+    max_load_kg: float | None = None  # a flimsy support (a paper tray) buckles under more than this
+    release_z: float | None = None  # where a put lets go, if not at the region's support height (a round bar)
+    magnet: tuple | None = None  # (bar geom, length) of a magnetic strip
 
 
 @dataclasses.dataclass
@@ -104,6 +139,15 @@ class World:
     fallbacks: tuple[str, ...]
     liquids: dict[str, str] = dataclasses.field(default_factory=dict)  # liquid id -> location holding it
     layout: tuple = ()  # (place name, Placement, Footprint) for everything on the ring
+    puddles: dict[str, object] = dataclasses.field(default_factory=dict)  # liquid id -> its drawn geom
+    controls: dict[tuple[str, str], Control] = dataclasses.field(default_factory=dict)  # (flag, entity) -> control
+
+    def control(self, flag: str, entity: str) -> Control | None:
+        """The knob (``flag="on"``) or drawer (``"open"``) of an entity; a shelf's is its fixture's."""
+        found = self.controls.get((flag, entity))
+        if found is None and entity in self.places and self.places[entity].parent is not None:
+            found = self.controls.get((flag, self.places[entity].parent))
+        return found
 
     def physics(self) -> mjcf.Physics:
         """A fresh :class:`dm_control.mjcf.Physics` for this world, the robot at its home pose."""
@@ -111,10 +155,23 @@ class World:
         self.reset(physics)
         return physics
 
+    def apply_fields(self, physics: mjcf.Physics) -> None:
+        """Sets the world's own forces for the next steps: the pull of magnetic strips."""
+        if any(p.magnet is not None for p in self.places.values()):
+            magnet_forces(self, physics)
+
+    def run(self, physics: mjcf.Physics, seconds: float, chunk: int = FIELD_CHUNK) -> None:
+        """Steps ``seconds`` of simulated time with the world's fields (no robot control)."""
+        for _ in range(max(1, round(seconds / physics.model.opt.timestep / chunk))):
+            self.apply_fields(physics)
+            physics.step(chunk)
+
     def reset(self, physics: mjcf.Physics) -> None:
         """Resets to the initial state (``mj_resetData``) with the robot at home, in the ring's middle."""
         physics.reset()
         self.robot.set_pose(physics, self.robot.home_pose())
+        for (flag, entity), control in self.controls.items():
+            set_control(physics, control, (flag, entity) in self.scene.initial.flags)
         physics.forward()
 
 
@@ -208,11 +265,19 @@ def build_world(scene: Scene, *, seed: int | None = None, catalog: cat.Catalog |
     footprint_of = {o: ((h[0], h[1]) if turned[o] else (h[1], h[0])) for o, h in obj_half.items()}  # (along, away)
     loc_specs = {loc: spec_of(loc, "location") for loc in scene.locations}
 
+    # Surfaces, rooms and the user are sized for what they hold at the start or at the goal;
+    # containers and props keep their catalogue size, so a thing too big for a box does not fit.
+    goal_contents = {loc: list(scene.goal.contents.get(loc, ())) for loc in scene.locations}
+
+    def sized_for(loc: str) -> list[list[str]]:
+        grows = loc_specs[loc].kind in ("surface", "room", "user")
+        return [contents[loc], goal_contents[loc]] if grows else [contents[loc]]
+
     def needed_width(loc: str) -> float:
-        return sum(2 * footprint_of[o][0] + OBJECT_GAP for o in contents[loc])
+        return max(sum(2 * footprint_of[o][0] + OBJECT_GAP for o in objs) for objs in sized_for(loc))
 
     def needed_depth(loc: str) -> float:
-        return max((2 * footprint_of[o][1] for o in contents[loc]), default=0.0)
+        return max((2 * footprint_of[o][1] for objs in sized_for(loc) for o in objs), default=0.0)
 
     # Shelves ("second left floor of refrigerator") belong to one fixture per parent.
     # Other parts ("desk drawer", "desk left side") stand as fixtures of their own.
@@ -237,6 +302,9 @@ def build_world(scene: Scene, *, seed: int | None = None, catalog: cat.Catalog |
             depth = max(depth, HANDOVER_DEPTH + 0.4)  # the person stands behind the hand-over table
         if spec.kind == "room" or 2 * half[2] < PATCH_HEIGHT:
             width, depth = min(max(width, 1.2), 3.0), min(max(depth, 1.0), 1.6)
+        if spec.attributes.get("magnetic"):
+            # A wall strip: its length runs along the front, on a shallow wall panel.
+            width, depth = max(2 * half[0], needed_width(loc) + 0.1), STRIP_PANEL_DEPTH
         ring_places.append(loc)
         footprints.append(Footprint(width=width, depth=depth))
     for parent, locs in shelves.items():
@@ -248,13 +316,22 @@ def build_world(scene: Scene, *, seed: int | None = None, catalog: cat.Catalog |
     # Props stand on stands of their own.
     stands = [loc for loc in scene.locations if loc in scene.portable]
     for loc in stands:
-        # A prop grows to hold what it starts with (a laundry basket full of clothes).
-        area = sum((2 * footprint_of[o][0] + OBJECT_GAP) * (2 * footprint_of[o][1] + OBJECT_GAP) for o in contents[loc])
+        # A prop grows to hold what it starts with (a laundry basket full of clothes): wider
+        # along the robot's side first, deeper only by extra rows, so it all stays in reach.
+        sizes = [(2 * footprint_of[o][0], 2 * footprint_of[o][1]) for o in contents[loc]]
         half = _half(loc_specs[loc])
-        grow = max(1.0, 1.7 * math.sqrt(area) / (2 * min(half[0], half[1])))
-        if grow > 1.0:
-            loc_specs[loc] = loc_specs[loc].scaled(grow, grow, 1.0)
-            half = _half(loc_specs[loc])
+        if sizes:
+            usable = min(max(2 * half[1] * PROP_REGION_SHRINK, sum(a + OBJECT_GAP for a, _ in sizes)), PROP_MAX_WIDTH)
+            _, used = pack_row(sizes, usable)
+            fx = max(1.0, (used + PROP_ROOM) / (2 * half[0] * PROP_REGION_SHRINK))
+            fy = max(1.0, (usable + PROP_ROOM) / (2 * half[1] * PROP_REGION_SHRINK))
+            if fx > 1.0 or fy > 1.0:
+                spec = loc_specs[loc]
+                if abs(fx - fy) > 1e-6 and spec.shape != "box":
+                    # Stretched unevenly, a round basket becomes a rectangular one.
+                    spec = dataclasses.replace(spec, shape="box", size=tuple(spec.extents), profile=None)
+                loc_specs[loc] = spec.scaled(fx, fy, 1.0)
+                half = _half(loc_specs[loc])
         footprints.append(Footprint(width=max(0.45, 2 * half[1] + 0.15), depth=max(0.45, 2 * half[0] + 0.1)))
     placements, radius = ring_layout(footprints)
 
@@ -270,6 +347,7 @@ def build_world(scene: Scene, *, seed: int | None = None, catalog: cat.Catalog |
     wb.add("light", name="sun", pos=(0, 0, 4), dir=(0, 0, -1), diffuse=(0.6, 0.6, 0.6), castshadow=False)
 
     places: dict[str, Place] = {}
+    frames: dict[str, tuple] = {}  # ring place -> (frame body, footprint, height of its controls)
     for loc, placement, fp in zip(ring_places + stands, placements, footprints, strict=True):
         spec = loc_specs.get(loc) or spec_of(loc, "location")
         frame = wb.add("body", name=f"place_{len(places)}", pos=(*placement.center, 0), euler=(0, 0, placement.yaw))
@@ -278,16 +356,24 @@ def build_world(scene: Scene, *, seed: int | None = None, catalog: cat.Catalog |
                       STAND_HEIGHT / 2), pos=(0, 0, STAND_HEIGHT / 2), rgba=STAND_RGBA)  # fmt: skip
             places[loc] = _build_prop(root, loc, spec, placement, fp, STAND_HEIGHT)
         elif loc in shelves:
+            tallest = max(
+                (2 * obj_half[o][2] for x in shelves[loc] for objs in (contents[x], goal_contents[x]) for o in objs),
+                default=0.0,
+            )
             built = _build_shelves(
-                frame, loc, spec, shelves[loc], {x: loc_specs[x] for x in shelves[loc]}, placement, fp
+                frame, loc, spec, shelves[loc], {x: loc_specs[x] for x in shelves[loc]}, placement, fp, tallest
             )
             places.update(built)
+            frames[loc] = (frame, fp, CONTROL_SHELF_Z)
         else:
             places[loc] = _build_fixture(frame, loc, spec, spec.kind, placement, fp)
+            frames[loc] = (frame, fp, _control_height(spec, spec.kind))
 
     # -- objects --------------------------------------------------------------------
     bodies: dict[str, object] = {}
+    fixed_objects: dict[str, tuple] = {}  # object id -> (body, its yaw, the yaw its place faces)
     liquids: dict[str, str] = {}
+    puddles: dict[str, object] = {}
     for loc, objs in contents.items():
         place = places.get(loc)
         if place is None:
@@ -306,28 +392,41 @@ def build_world(scene: Scene, *, seed: int | None = None, catalog: cat.Catalog |
             c, s = math.cos(place.region.yaw), math.sin(place.region.yaw)
             x = place.region.center[0] + c * lx - s * ly
             y = place.region.center[1] + s * lx + c * ly
-            z = place.region.center[2] + obj_half[o][2] + DROP_HEIGHT
+            base = place.release_z if place.release_z is not None else place.region.center[2]
+            z = base + obj_half[o][2] + DROP_HEIGHT
             yaw = place.region.yaw + (math.pi / 2 if turned[o] else 0.0)
             if rng is not None:
                 yaw += rng.uniform(-START_NOISE_YAW, START_NOISE_YAW)
             spec = obj_specs[o]
             body = wb.add("body", name=f"obj_{len(bodies)}", pos=(x, y, z), euler=(0, 0, yaw))
-            if o in scene.spills:
+            if _is_level(scene, o, loc):
                 # Liquids are a level attribute of their location (see World.liquids), drawn as a
                 # puddle that never collides; props carry theirs with them.
                 holder = place.body if place.body is not None else body
                 offset = (0, 0, 0.012) if place.body is not None else (0, 0, -obj_half[o][2] + 0.002)
-                holder.add("geom", name=f"obj_{len(bodies)}_geom", type="cylinder", size=(0.07, 0.002),
-                           pos=offset, rgba=_rgba(spec), contype=0, conaffinity=0, group=2)  # fmt: skip
+                puddles[o] = holder.add("geom", name=f"obj_{len(bodies)}_geom", type="cylinder",
+                                        size=(PUDDLE_RADIUS, 0.002), pos=offset, rgba=_rgba(spec), contype=0,
+                                        conaffinity=0, group=2)  # fmt: skip
                 liquids[o] = loc
             elif spec.kind in ("appliance", "container", "surface") or spec.mass_kg() > MASS_RANGE[1] * 10:
                 # Appliances named as objects (kitchen[oven]) stand fixed in the room.
                 _add_shape(body, spec, name=f"obj_{len(bodies)}_geom", z=0.0, **_material_kw(spec))
+                fixed_objects[o] = (body, yaw, place.region.yaw)
             else:
                 body.add("freejoint", name=f"obj_{len(bodies)}_free")
                 mass = float(np.clip(spec.mass_kg(), *MASS_RANGE))
-                _add_shape(body, spec, name=f"obj_{len(bodies)}_geom", z=0.0, mass=mass, **_contact_kw(spec))
+                if spec.shape == "ellipsoid" and spec.size[2] > TALL_ELLIPSOID * min(spec.size[:2]):
+                    # A tall ellipsoid (a pineapple) would roll off its pointed end at a touch: it is
+                    # drawn as an ellipsoid but stands on a flat-ended cylinder inside it.
+                    _add_shape(body, spec, name=f"obj_{len(bodies)}_look", z=0.0, contype=0, conaffinity=0, mass=0.0)
+                    body.add("geom", name=f"obj_{len(bodies)}_geom", type="cylinder", group=HIDDEN_GEOM_GROUP,
+                             size=(0.42 * min(spec.size[:2]), spec.size[2] / 2 - 0.005), mass=mass,
+                             **_contact_kw(spec))  # fmt: skip
+                else:
+                    _add_shape(body, spec, name=f"obj_{len(bodies)}_geom", z=0.0, mass=mass, **_contact_kw(spec))
             bodies[o] = body
+
+    controls = _build_controls(scene, loc_specs, obj_specs, places, frames, fixed_objects, bodies, obj_half, liquids)
 
     if fallbacks:
         # One warning per world, naming every name that got a generic shape.
@@ -348,7 +447,106 @@ def build_world(scene: Scene, *, seed: int | None = None, catalog: cat.Catalog |
         fallbacks=tuple(dict.fromkeys(fallbacks)),
         liquids=liquids,
         layout=tuple(zip(ring_places + stands, placements, footprints, strict=True)),
+        puddles=puddles,
+        controls=controls,
     )
+
+
+def _needed_controls(scene: Scene, entity: str, spec) -> list[str]:
+    """The flags an entity needs a control for: those its states name, and its articulation."""
+    named = {f for f, e in scene.initial.flags if e == entity} | {f for f, e in scene.goal.flags if e == entity}
+    flags = []
+    if "open" in named or spec.articulation in ("door", "drawer", "lid"):
+        flags.append("open")
+    if "on" in named or spec.articulation in ("knob", "switch", "lever") or spec.attributes.get("heater"):
+        flags.append("on")
+    return flags
+
+
+def _control_height(spec, kind: str) -> float | None:
+    """Height of the controls on a fixture's front face, metres; None where there is no face."""
+    if kind in ("room", "user") or 2 * _half(spec)[2] < PATCH_HEIGHT:
+        return None
+    height = min(float(spec.attributes.get("support_height_m", 2 * _half(spec)[2])), 1.1)
+    if spec.attributes.get("cavity_m"):
+        return height  # on top
+    if kind == "container":
+        return max(CONTROL_MIN_Z, min(0.45, height * 0.5) - 0.07)
+    return max(CONTROL_MIN_Z, height - 0.12)
+
+
+def _build_controls(scene, loc_specs, obj_specs, places, frames, fixed_objects, bodies, obj_half, liquids):
+    """Knobs and drawers for every switchable thing (see :mod:`.controls`)."""
+    out: dict[tuple[str, str], Control] = {}
+    k = 0
+    for loc, (frame, fp, z) in frames.items():
+        flags = _needed_controls(scene, loc, loc_specs.get(loc) or cat.default_catalog().lookup(loc, role="location"))
+        for shelf, place in places.items():  # a fridge's floors share their fixture's controls
+            if place.parent == loc and shelf != loc:
+                flags += [f for f in _needed_controls(scene, shelf, loc_specs[shelf]) if f not in flags]
+        if z is None or not flags:
+            continue
+        spec = loc_specs.get(loc) or cat.default_catalog().lookup(loc, role="location")
+        if spec.attributes.get("cavity_m"):
+            # The front is the cavity's mouth: dials on top instead, a latch for the door.
+            for i, flag in enumerate(flags):
+                out[(flag, loc)] = add_knob(frame, name=f"ctl_{k}", pos=(fp.depth / 2 - 0.05, (i - 0.5) * fp.width / 3,
+                                            z), bracket=False, entity=loc, flag=flag)  # fmt: skip
+                k += 1
+            continue
+        for flag in flags:
+            y = fp.width / 4 if flag == "open" else -fp.width / 4
+            if flag == "open":
+                out[(flag, loc)] = add_drawer(frame, name=f"ctl_{k}", front=(fp.depth / 2 + 0.002, y, z), yaw=0.0,
+                                              entity=loc, rgba=_rgba(loc_specs.get(loc) or cat.default_catalog().lookup(
+                                                  loc, role="location")))  # fmt: skip
+            else:
+                out[(flag, loc)] = add_knob(frame, name=f"ctl_{k}", pos=(fp.depth / 2 + BRACKET_REACH, y, z),
+                                            bracket=True, entity=loc)  # fmt: skip
+            k += 1
+    for o, body in bodies.items():
+        if o in liquids:
+            continue
+        # Objects get controls only where the scene names their flags: a dial on a kettle or a
+        # bracket on a desk lamp gets in the way of the hand. Fixtures carry theirs on their front.
+        named = {f for f, e in scene.initial.flags | set(scene.goal.flags) if e == o}
+        flags = [f for f in _needed_controls(scene, o, obj_specs[o]) if f in named]
+        if not flags:
+            continue
+        half = obj_half[o]
+        if o in fixed_objects:
+            _, yaw, facing = fixed_objects[o]
+            a = facing - yaw  # the room-facing direction in the object's frame
+            ca, sa = math.cos(a), math.sin(a)
+            reach = abs(ca) * half[0] + abs(sa) * half[1]
+            z = float(np.clip(half[2] - 0.12, -half[2] + CONTROL_MIN_Z, half[2] - 0.05))
+            for flag in flags:
+                side = 0.25 * (abs(sa) * half[0] + abs(ca) * half[1]) * (1 if flag == "open" else -1)
+                px, py = ca * reach - sa * side, sa * reach + ca * side
+                if flag == "open":
+                    out[(flag, o)] = add_drawer(body, name=f"ctl_{k}", front=(px + 0.002 * ca, py + 0.002 * sa, z),
+                                                yaw=a, entity=o, rgba=_rgba(obj_specs[o]))  # fmt: skip
+                else:
+                    out[(flag, o)] = add_knob(body, name=f"ctl_{k}", pos=(px + BRACKET_REACH * ca,
+                                              py + BRACKET_REACH * sa, z), bracket=True, entity=o)  # fmt: skip
+                k += 1
+        else:
+            # A free object carries a dial on top: a power knob, or a twist cap for "open".
+            for i, flag in enumerate(flags):
+                out[(flag, o)] = add_knob(body, name=f"ctl_{k}", pos=(0.0, 0.05 * i, half[2]), bracket=False,
+                                          entity=o, flag=flag, free=True)  # fmt: skip
+                k += 1
+    return out
+
+
+def _is_level(scene: Scene, obj: str, loc: str) -> bool:
+    """Whether a liquid is modelled as a level attribute rather than as a solid body.
+
+    A spill to wipe (the goal drops it) and a liquid inside a portable container (water in
+    a kettle, poured out) are levels. A liquid the goal moves elsewhere (milk handed to the
+    user) is a carton or bottle: a solid object the robot picks up.
+    """
+    return obj in scene.spills and (scene.goal.location_of(obj) is None or loc in scene.portable)
 
 
 def _region_from_local(placement: Placement, local_center, half, yaw_offset: float = 0.0) -> Region:
@@ -360,6 +558,8 @@ def _build_fixture(frame, loc: str, spec, kind: str, placement: Placement, fp: F
     """A fixed location: a surface, an open container, a floor patch, or the user."""
     rgba = _rgba(spec)
     depth, width = fp.depth, fp.width
+    if spec.attributes.get("magnetic"):
+        return _build_magnetic_strip(frame, loc, spec, kind, placement, fp)
     if kind == "room" or 2 * _half(spec)[2] < PATCH_HEIGHT:
         g = frame.add("geom", name=f"{frame.name}_patch", type="box", size=(depth / 2, width / 2, 0.004),
                       pos=(0, 0, 0.004), rgba=rgba)  # fmt: skip
@@ -401,15 +601,112 @@ def _build_fixture(frame, loc: str, spec, kind: str, placement: Placement, fp: F
         region = _region_from_local(placement, (depth / 2 - reach / 2, 0, top),
                                     (reach / 2 - inset, width / 2 - inset, 0.5))  # fmt: skip
         return Place(loc, kind, region, placement, support_geoms=[g], rim_z=floor_z + rim)
-    # Surfaces and appliances: a solid block whose top holds the contents.
-    height = min(height, 1.1)
+    # Surfaces and appliances: a solid block whose top holds the contents (a sofa's or a
+    # chair's at its seat height).
+    height = min(float(spec.attributes.get("support_height_m", height)), 1.1)
+    attrs = spec.attributes
+    if attrs.get("cavity_m"):
+        return _build_cavity(frame, loc, spec, kind, placement, fp, height)
     g = frame.add("geom", name=f"{frame.name}_top", type="box", size=(depth / 2, width / 2, height / 2),
                   pos=(0, 0, height / 2), rgba=rgba)  # fmt: skip
     reach = min(REACH_DEPTH, depth)
+    top, ceiling = height, None
+    if attrs.get("tilt_deg"):
+        # A tilted board on the block, rising away from the robot: round things roll off it.
+        tilt = math.radians(float(attrs["tilt_deg"]))
+        g = frame.add("geom", name=f"{frame.name}_board", type="box", size=(depth / 2 / math.cos(tilt), width / 2,
+                      0.01), pos=(0, 0, height + depth / 2 * math.tan(tilt)), euler=(0, tilt, 0), rgba=rgba,
+                      friction=tuple(spec.material.friction))  # fmt: skip
+        # The support height where the region's middle lies on the board.
+        top = height + (depth / 2 - (depth / 2 - reach / 2)) * math.tan(tilt) + 0.01 / math.cos(tilt)
+    if attrs.get("clearance_m"):
+        # A shelf under a counter: the counter top is a ceiling CLEARANCE above the shelf.
+        clearance = float(attrs["clearance_m"])
+        frame.add("geom", name=f"{frame.name}_over", type="box", size=(depth / 2, width / 2, CEILING_SLAB / 2),
+                  pos=(0, 0, height + clearance + CEILING_SLAB / 2), rgba=rgba)  # fmt: skip
+        ceiling = height + clearance
     region = _region_from_local(
-        placement, (depth / 2 - reach / 2, 0, height), (reach / 2 - 0.02, width / 2 - 0.03, 0.6)
+        placement,
+        (depth / 2 - reach / 2, 0, top),
+        (reach / 2 - 0.02, width / 2 - 0.03, 0.6 if ceiling is None else ceiling - top),  # fmt: skip
     )
-    return Place(loc, kind, region, placement, support_geoms=[g])
+    return Place(loc, kind, region, placement, support_geoms=[g], ceiling_z=ceiling)
+
+
+def _build_magnetic_strip(frame, loc: str, spec, kind: str, placement: Placement, fp: Footprint) -> Place:
+    """A magnetic strip: a steel bar on a wall panel at ``mount_height_m``.
+
+    The bar is too thin to put things on. A put lets go just in front of its face: iron and
+    steel things are pulled against the face (:func:`magnet_forces`) and hang there by
+    friction; anything else drops.
+    """
+    mount = float(spec.attributes.get("mount_height_m", 1.3))
+    length = min(float(spec.size[0]), fp.width - 0.06)
+    back = -fp.depth / 2
+    frame.add("geom", name=f"{frame.name}_panel", type="box", size=(0.015, fp.width / 2, (mount + 0.2) / 2),
+              pos=(back + 0.015, 0, (mount + 0.2) / 2), rgba=WALL_RGBA)  # fmt: skip
+    bar_x = back + 0.03 + STRIP_HALF[0]
+    bar = frame.add("geom", name=f"{frame.name}_bar", type="box", size=(STRIP_HALF[0], length / 2, STRIP_HALF[2]),
+                    pos=(bar_x, 0, mount), rgba=_rgba(spec), friction=tuple(spec.material.friction))  # fmt: skip
+    face = bar_x + STRIP_HALF[0]
+    # Things hang against the face, their centres within a few centimetres of it.
+    region = _region_from_local(placement, (face + 0.02, 0, mount - 0.15), (0.03, length / 2, 0.25))
+    return Place(loc, kind, region, placement, support_geoms=[bar], release_z=mount - STRIP_HALF[2],
+                 magnet=(bar, length))  # fmt: skip
+
+
+def magnet_forces(world, physics) -> None:
+    """Sets the pull of every magnetic strip on the magnetic objects near it (``xfrc_applied``).
+
+    A magnetic object (its ``magnetic`` attribute, or iron or steel by default) in front of
+    a strip's bar, its surface within :data:`MAGNET_RANGE` of the face and level with the
+    bar, is pulled flat against the face with :data:`MAGNET_PULL` times its weight.
+    """
+    d = physics.data
+    for place in world.places.values():
+        if place.magnet is None:
+            continue
+        bar, length = place.magnet
+        b = physics.bind(bar)
+        rot = np.array(b.xmat).reshape(3, 3)
+        centre, normal = np.array(b.xpos), rot[:, 0]  # the face looks along the bar's +x
+        for o, body in world.objects.items():
+            spec = world.object_specs[o]
+            if not spec.attributes.get("magnetic", spec.material.name in MAGNETIC_MATERIALS):
+                continue
+            ob = physics.bind(body)
+            if ob.jntnum == 0:
+                continue
+            local = rot.T @ (np.array(ob.xpos) - centre)
+            reach = max(spec.extents) / 2
+            # How far the thing extends towards the face, as it is turned now.
+            depth = float(np.abs(np.array(ob.xmat).reshape(3, 3).T @ normal) @ (np.asarray(spec.extents) / 2))
+            gap = local[0] - STRIP_HALF[0] - depth
+            near = -STRIP_HALF[0] < local[0] and gap < MAGNET_RANGE
+            level = abs(local[2]) < STRIP_HALF[2] + reach and abs(local[1]) < length / 2 + reach
+            pull = -normal * MAGNET_PULL * float(ob.mass) * GRAVITY if near and level else np.zeros(3)
+            d.xfrc_applied[ob.element_id, :3] = pull
+
+
+def _build_cavity(frame, loc: str, spec, kind: str, placement: Placement, fp: Footprint, height: float) -> Place:
+    """An appliance with a cavity open at the front (a toaster oven): contents go inside it."""
+    rgba = _rgba(spec)
+    depth, width = fp.depth, fp.width
+    cx, cy, cz = (float(v) for v in spec.attributes["cavity_m"])
+    cx, cy = min(cx, depth - 2 * CAVITY_WALL), min(cy, width - 2 * CAVITY_WALL)
+    floor = max(CAVITY_WALL, height - cz - CAVITY_WALL)
+    front = depth / 2  # the cavity opens on the front face, at local +x
+    parts = (
+        (0, 0, depth / 2, width / 2, floor / 2, floor / 2),  # below the cavity
+        (0, 0, depth / 2, width / 2, CAVITY_WALL / 2, floor + cz + CAVITY_WALL / 2),  # roof
+        (-depth / 2 + (depth - cx) / 2, 0, (depth - cx) / 2, width / 2, cz / 2, floor + cz / 2),  # back
+        (front - cx / 2, (cy + width / 2) / 2, cx / 2, (width / 2 - cy / 2) / 2, cz / 2, floor + cz / 2),  # sides
+        (front - cx / 2, -(cy + width / 2) / 2, cx / 2, (width / 2 - cy / 2) / 2, cz / 2, floor + cz / 2),
+    )
+    geoms = [frame.add("geom", name=f"{frame.name}_shell{k}", type="box", size=(sx, sy, sz), pos=(x, y, z), rgba=rgba)
+             for k, (x, y, sx, sy, sz, z) in enumerate(parts)]  # fmt: skip
+    region = _region_from_local(placement, (front - cx / 2, 0, floor), (cx / 2 - 0.01, cy / 2 - 0.01, cz))
+    return Place(loc, kind, region, placement, support_geoms=[geoms[0]], ceiling_z=floor + cz)
 
 
 def _build_prop(root, loc: str, spec, placement: Placement, fp: Footprint, stand_height: float) -> Place:
@@ -425,9 +722,23 @@ def _build_prop(root, loc: str, spec, placement: Placement, fp: Footprint, stand
     base = body.add("geom", name=f"{body.name}_base", type="box" if spec.shape == "box" else "cylinder",
                     size=(half[0], half[1], base_t / 2) if spec.shape == "box" else (half[0], base_t / 2),
                     pos=(0, 0, base_t / 2), rgba=rgba, mass=0.2)  # fmt: skip
-    rim_h = max(0.0, 2 * half[2] - base_t)
-    if rim_h > 0.01:
-        # Low walls around the base make bowls, baskets and boxes hold their contents.
+    # Walls stop short of the fingers' length, so the hand reaches the bottom past them.
+    rim_h = min(max(0.0, 2 * half[2] - base_t), PROP_MAX_RIM)
+    if rim_h > 0.01 and spec.shape == "box":
+        # A box, tray or crate: four straight walls.
+        t = 0.006
+        for k, (px, py, sx, sy) in enumerate(
+            (
+                (half[0] - t, 0, t, half[1]),
+                (-half[0] + t, 0, t, half[1]),
+                (0, half[1] - t, half[0], t),
+                (0, -half[1] + t, half[0], t),
+            )
+        ):
+            body.add("geom", name=f"{body.name}_rim{k}", type="box", size=(sx, sy, rim_h / 2),
+                     pos=(px, py, base_t + rim_h / 2), rgba=rgba, mass=0.03)  # fmt: skip
+    elif rim_h > 0.01:
+        # Low walls around the base make bowls and baskets hold their contents.
         n = 8
         r = half[0]
         for k in range(n):
@@ -436,10 +747,13 @@ def _build_prop(root, loc: str, spec, placement: Placement, fp: Footprint, stand
                      size=(0.006, r * math.sin(math.pi / n) + 0.004, rim_h / 2),
                      pos=(r * math.cos(a), r * math.sin(a), base_t + rim_h / 2), euler=(0, 0, a), rgba=rgba,
                      mass=0.03)  # fmt: skip
-    region = Region(center=(x, y, stand_height + base_t), half=(half[0] * 0.8, half[1] * 0.8, max(0.3, 2 * half[2])),
-                    yaw=placement.yaw)  # fmt: skip
+    shrink = PROP_REGION_SHRINK
+    region = Region(center=(x, y, stand_height + base_t), half=(half[0] * shrink, half[1] * shrink,
+                    max(0.3, 2 * half[2])), yaw=placement.yaw)  # fmt: skip
     # For a prop, rim_z is relative to its body origin: the prop moves.
-    return Place(loc, "prop", region, placement, body=body, support_geoms=[base], rim_z=base_t + max(rim_h, 0.0))
+    load = spec.attributes.get("max_load_kg")
+    return Place(loc, "prop", region, placement, body=body, support_geoms=[base], rim_z=base_t + max(rim_h, 0.0),
+                 round=spec.shape != "box", max_load_kg=None if load is None else float(load))  # fmt: skip
 
 
 def _build_shelves(

@@ -1,0 +1,317 @@
+"""Physics benchmarks: stepping speed with and without the primitives, and a whole-release physical sweep.
+
+Prints, for the same model in the same run:
+  * bare ``mujoco.mj_step`` steps/s on one scene's model (a Python loop of single steps, the
+    robot idle at its home pose, after the objects have settled);
+  * steps/s while that scene's A* plan runs as primitives, and the ratio of the two
+    (target: at least 85%). The primitive figure is taken between the first and the last
+    observer call of ``run_plan`` (physics steps in between / wall time in between), so
+    it counts the primitives' control, checks and state reading but not compiling the
+    world, the symbolic run or the first settling chunk; the whole ``run_plan`` call on a
+    prebuilt world (compilation, symbolic run and final judging included) is printed
+    beside it. The observer costs one Python call per 10 steps. A bare replay of the
+    run's recorded controls (the same trajectory and contacts, ``mj_step`` alone) is timed
+    too: the idle model has fewer contacts, so primitives / replay is the primitives'
+    own overhead;
+  * simulated seconds per wall second, for both;
+  * the wall time of the longest engine plan over the release scenes (the most actions),
+    the world build included;
+  * the wall time of a physical sweep of every release scene's engine plan with worker
+    processes (default 2; target: under 10 minutes for the 400 scenes), with the results:
+    per-category success counts and failures by reason, one table per seed;
+  * the peak resident memory of each worker (``ru_maxrss``; target: under 1.5 GB).
+
+Engine plans come from the A* plan cache (``cando plan`` fills it); a scene whose plan is
+not cached is planned first, which adds to the sweep's time. A scene that raises is
+recorded with its error. Benchmarks print; they never assert.
+
+Usage: python benchmarks/physics.py [--quick] [--data DIR] [--scene ID] [--steps N]
+       [--workers 2] [--seeds 0,1,2] [--json PATH] [--skip-sweep]
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import json
+import multiprocessing
+import os
+import resource
+import time
+import traceback
+import warnings
+
+import mujoco
+import numpy as np
+from tqdm import tqdm
+
+from cando_sim.catalog import load_scenes
+from cando_sim.physics.catalog import CatalogWarning
+from cando_sim.physics.runner import START_SETTLE_S, run_plan
+from cando_sim.physics.world import build_world
+from cando_sim.symbolic.engine import solve
+
+#: Targets printed beside the measured values.
+TARGET_RATIO = 0.85
+TARGET_SWEEP_S = 600.0
+TARGET_RSS_MB = 1536.0
+#: Release scenes in a full sweep; --quick takes every 20th of them.
+QUICK_STRIDE = 20
+#: Scenes each worker takes at a time (small: run times vary from 0.1 s to many seconds).
+CHUNK = 1
+
+
+# -- stepping speed -----------------------------------------------------------------------
+def bare_steps_per_s(scene, steps: int) -> float:
+    """``mj_step`` calls per wall second on the scene's model, the robot holding its home pose."""
+    world = build_world(scene)
+    physics = world.physics()
+    model, data = physics.model.ptr, physics.data.ptr
+    mujoco.mj_step(model, data, round(START_SETTLE_S / model.opt.timestep))  # let the objects settle first
+    start = time.perf_counter()
+    for _ in range(steps):
+        mujoco.mj_step(model, data)
+    return steps / (time.perf_counter() - start)
+
+
+class _Recorder:
+    """An observer that notes each call's wall and simulated time and the controls of the steps before it."""
+
+    def __init__(self):
+        self.calls: list[tuple[float, float, np.ndarray]] = []  # (wall s, simulated s, ctrl)
+
+    def __call__(self, physics, sim_time_s: float) -> None:
+        # The controls in data now are the ones the steps since the last call ran with.
+        self.calls.append((time.perf_counter(), sim_time_s, physics.data.ctrl.copy()))
+
+
+def primitive_speed(scene, plan) -> dict:
+    """Steps/s while ``plan`` runs as primitives, and of a bare replay of the same controls.
+
+    The replay starts from the same initial state and applies each recorded control for
+    the recorded number of steps with ``mj_step`` alone: the same trajectory and contacts
+    without the primitives' Python. Both are timed from the first to the last observer
+    call (see the module docstring).
+    """
+    world = build_world(scene)
+    physics = world.physics()
+    model, data = physics.model.ptr, physics.data.ptr
+    dt = model.opt.timestep
+    rec = _Recorder()
+    start = time.perf_counter()
+    result = run_plan(scene, plan, world=world, observer=rec)
+    whole_wall = time.perf_counter() - start
+    chunks, prev = [], 0.0
+    for _, t, ctrl in rec.calls:
+        chunks.append((round((t - prev) / dt), ctrl))
+        prev = t
+    data.ctrl[:] = chunks[0][1]
+    mujoco.mj_step(model, data, chunks[0][0])  # to the first call's state, untimed
+    replay_start = time.perf_counter()
+    for n, ctrl in chunks[1:]:
+        data.ctrl[:] = ctrl
+        mujoco.mj_step(model, data, n)
+    replay_wall = time.perf_counter() - replay_start
+    same = tuple(float(q) for q in data.qpos) == result.physical.final_qpos  # is it the run's trajectory?
+    (w0, t0, _), (w1, t1, _) = rec.calls[0], rec.calls[-1]
+    return {
+        "result": result,
+        "dt": dt,
+        "steps": round((t1 - t0) / dt),
+        "wall_s": w1 - w0,
+        "replay_wall_s": replay_wall,
+        "replay_same": same,
+        "whole_steps": round(result.physical.sim_time_s / dt),
+        "whole_wall_s": whole_wall,
+    }
+
+
+# -- the sweep ----------------------------------------------------------------------------
+_SCENES: dict = {}
+
+
+def _init_worker(data) -> None:
+    warnings.simplefilter("ignore", CatalogWarning)
+    _SCENES.update({s.id: s for s in load_scenes("cando", data=data).scenes})
+
+
+def _maxrss_mb() -> float:
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # KiB on Linux
+
+
+def _run_one(job: tuple[str, int | None]) -> dict:
+    """One scene's engine plan in physics, as a row; never raises."""
+    scene_id, seed = job
+    scene = _SCENES[scene_id]
+    row = {"scene": scene_id, "seed": seed, "category": scene.category.value, "aspect": scene.aspect, "plan": None,
+           "symbolic_valid": None, "success": False, "failure": None, "detail": "", "divergence_step": None,
+           "sim_time_s": None, "wall_time_s": None, "skipped": None, "error": None}  # fmt: skip
+    start = time.perf_counter()
+    try:
+        engine = solve(scene)
+        if not engine.solved or engine.plan is None:
+            row["skipped"] = f"no engine plan: {engine.reason}"
+        else:
+            row["plan"] = str(engine.plan)
+            result = run_plan(scene, engine.plan, seed=seed)
+            p = result.physical
+            row.update(symbolic_valid=result.symbolic.valid, success=p.success, failure=p.failure, detail=p.detail,
+                       divergence_step=p.divergence_step, sim_time_s=round(p.sim_time_s, 3))  # fmt: skip
+    except Exception as err:  # a scene that raises is a result, not the end of the sweep
+        row.update(failure="error", error=f"{type(err).__name__}: {err}", detail=traceback.format_exc(limit=-3))
+    row["wall_time_s"] = round(time.perf_counter() - start, 3)
+    row["worker"] = os.getpid()
+    row["maxrss_mb"] = round(_maxrss_mb(), 1)
+    return row
+
+
+def sweep(pool, scene_ids: list[str], seed: int | None) -> tuple[list[dict], float]:
+    """Every scene's engine plan in physics on the pool; rows in scene order and the wall time."""
+    order = {sid: k for k, sid in enumerate(scene_ids)}
+    rows = []
+    start = time.perf_counter()
+    jobs = [(sid, seed) for sid in scene_ids]
+    with tqdm(total=len(jobs), desc=f"physics sweep, seed {seed}", unit="scene") as bar:
+        for row in pool.imap_unordered(_run_one, jobs, chunksize=CHUNK):
+            rows.append(row)
+            bar.update()
+    wall = time.perf_counter() - start
+    return sorted(rows, key=lambda r: order[r["scene"]]), wall
+
+
+def _table(rows: list[tuple], header: tuple[str, ...]) -> str:
+    widths = [max(len(str(x)) for x in col) for col in zip(header, *rows, strict=True)]
+    return "\n".join("  ".join(str(x).rjust(w) if k else str(x).ljust(w) for k, (x, w) in
+                               enumerate(zip(r, widths, strict=True))) for r in [header, *rows])  # fmt: skip
+
+
+def summarise(rows: list[dict]) -> str:
+    """The per-category table and the failures by reason of one sweep."""
+    by_cat: dict[str, list[dict]] = collections.defaultdict(list)
+    for r in rows:
+        by_cat[r["category"]].append(r)
+    table = []
+    for cat, rs in [*sorted(by_cat.items()), ("all", rows)]:
+        ran = [r for r in rs if r["skipped"] is None and r["error"] is None]
+        sym = sum(bool(r["symbolic_valid"]) for r in ran)
+        ok = sum(r["success"] for r in ran)
+        pct = f"{100 * ok / len(ran):.1f}" if ran else "-"
+        table.append((cat, len(rs), len(ran), sym, ok, pct))
+    lines = [_table(table, ("category", "scenes", "ran", "symbolic valid", "physical success", "success %"))]
+    reasons = collections.Counter(r["failure"] for r in rows if r["skipped"] is None and not r["success"])
+    lines.append("failures by reason: " + (", ".join(f"{k} {v}" for k, v in reasons.most_common()) or "none"))
+    skipped = [r["scene"] for r in rows if r["skipped"] is not None]
+    if skipped:
+        lines.append(f"no engine plan ({len(skipped)}): {', '.join(skipped)}")
+    for r in rows:
+        if r["error"] is not None:
+            lines.append(f"error in {r['scene']}: {r['error']}")
+    return "\n".join(lines)
+
+
+def _seeds(text: str) -> list[int | None]:
+    return [None if t.strip().lower() == "none" else int(t) for t in text.split(",") if t.strip()]
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--data", help="Can-Do release folder (default: $CANDO_DATA)")
+    ap.add_argument("--quick", action="store_true", help=f"sweep every {QUICK_STRIDE}th release scene (20 of 400)")
+    ap.add_argument("--scene", default="builtin/sort_blocks_by_color", help="scene for the stepping-speed comparison")
+    ap.add_argument("--steps", type=int, help="bare mj_step calls (default 20000; 5000 with --quick)")
+    ap.add_argument("--workers", type=int, default=2, help="worker processes of the sweep")
+    ap.add_argument("--seeds", default="0", help="start-pose seeds of the sweep, comma-separated ('none': no noise)")
+    ap.add_argument("--json", metavar="PATH", help="write every per-scene result here")
+    ap.add_argument("--skip-sweep", action="store_true", help="stepping speed only: no longest plan, no sweep")
+    args = ap.parse_args()
+    warnings.simplefilter("ignore", CatalogWarning)
+    seeds = _seeds(args.seeds)
+    steps = args.steps or (5000 if args.quick else 20000)
+
+    sset = load_scenes("all", data=args.data)
+    scene = sset.get(args.scene)
+    print(f"mujoco {mujoco.__version__}  cpus={len(os.sched_getaffinity(0))}")
+
+    # Stepping speed, one model.
+    engine = solve(scene)
+    plan = engine.plan if engine.solved else scene.reference_plan
+    if plan is None:
+        raise SystemExit(f"{scene.id}: neither an engine plan ({engine.reason}) nor a reference plan")
+    bare = bare_steps_per_s(scene, steps)
+    prim = primitive_speed(scene, plan)
+    dt = prim["dt"]
+    p_rate = prim["steps"] / prim["wall_s"]
+    w_rate = prim["whole_steps"] / prim["whole_wall_s"]
+    r_rate = prim["steps"] / prim["replay_wall_s"]
+    res = prim["result"]
+    print(f"\nstepping speed, {scene.id} (timestep {dt * 1000:g} ms), plan of {len(plan)} actions: "
+          f"physical {'success' if res.physical.success else 'failure ' + str(res.physical.failure)}")  # fmt: skip
+    print(f"  bare mj_step                   {bare:9.0f} steps/s  {bare * dt:6.1f} sim s / wall s  ({steps} steps)")
+    print(f"  primitives (observer to obs.)  {p_rate:9.0f} steps/s  {p_rate * dt:6.1f} sim s / wall s  "
+          f"({prim['steps']} steps)  ratio {p_rate / bare:6.1%}  (target >= {TARGET_RATIO:.0%})")  # fmt: skip
+    print(f"  bare replay of those controls  {r_rate:9.0f} steps/s  {r_rate * dt:6.1f} sim s / wall s  "
+          f"({prim['steps']} steps)  primitives / replay {p_rate / r_rate:6.1%}"
+          f"  (ends at the run's final poses: {'yes' if prim['replay_same'] else 'no'})")  # fmt: skip
+    print(f"  whole run_plan call            {w_rate:9.0f} steps/s  {w_rate * dt:6.1f} sim s / wall s  "
+          f"({prim['whole_steps']} steps)  ratio {w_rate / bare:6.1%}")  # fmt: skip
+
+    release = [s for s in sset.scenes if s.source == "cando"]
+    if args.skip_sweep:
+        return
+    if not release:
+        print("\nno release scenes (set CANDO_DATA or --data): skipping the longest plan and the sweep")
+        return
+
+    # The longest engine plan.
+    plans = {s.id: solve(s) for s in tqdm(release, desc="engine plans (cached)", unit="scene")}
+    longest = max((s for s in release if plans[s.id].solved), key=lambda s: len(plans[s.id].plan))
+    start = time.perf_counter()
+    r = run_plan(longest, plans[longest.id].plan, seed=seeds[0])
+    longest_wall = time.perf_counter() - start
+    print(f"\nlongest engine plan: {longest.id}, {len(plans[longest.id].plan)} actions: {longest_wall:.2f} s wall "
+          f"(world build included), {r.physical.sim_time_s:.1f} s simulated, physical "
+          f"{'success' if r.physical.success else 'failure ' + str(r.physical.failure)}")  # fmt: skip
+
+    # The sweep.
+    chosen = release[::QUICK_STRIDE] if args.quick else release
+    ids = [s.id for s in chosen]
+    all_rows, walls, rss = [], {}, {}
+    ctx = multiprocessing.get_context("spawn")  # fresh workers: their ru_maxrss is their own
+    with ctx.Pool(args.workers, initializer=_init_worker, initargs=(args.data,)) as pool:
+        for seed in seeds:
+            rows, wall = sweep(pool, ids, seed)
+            walls[seed] = wall
+            all_rows += rows
+            for row in rows:
+                rss[row["worker"]] = max(rss.get(row["worker"], 0.0), row["maxrss_mb"])
+            per_400 = f", {wall * len(release) / len(ids):.0f} s for {len(release)} at this rate" if args.quick else ""
+            print(f"\nsweep, seed {seed}: {len(ids)} scenes, {args.workers} workers: {wall:.1f} s wall{per_400} "
+                  f"(target < {TARGET_SWEEP_S:.0f} s for {len(release)})")  # fmt: skip
+            print(summarise(rows))
+    print("\npeak memory per worker: " + ", ".join(f"{mb:.0f} MB" for mb in sorted(rss.values()))
+          + f"  (target < {TARGET_RSS_MB:.0f} MB)")  # fmt: skip
+
+    if args.json:
+        out = {
+            "scene": scene.id,
+            "bare_steps_per_s": round(bare, 1),
+            "primitive_steps_per_s": round(p_rate, 1),
+            "ratio": round(p_rate / bare, 4),
+            "replay_steps_per_s": round(r_rate, 1),
+            "longest_plan": {
+                "scene": longest.id,
+                "actions": len(plans[longest.id].plan),
+                "wall_time_s": round(longest_wall, 3),
+            },
+            "sweep_wall_s": {str(k): round(v, 1) for k, v in walls.items()},
+            "workers": args.workers,
+            "peak_rss_mb": sorted(rss.values()),
+            "results": all_rows,
+        }
+        with open(args.json, "w", encoding="utf-8") as f:
+            json.dump(out, f, indent=1, ensure_ascii=False)
+        print(f"wrote {len(all_rows)} results to {args.json}")
+
+
+if __name__ == "__main__":
+    main()
