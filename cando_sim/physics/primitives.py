@@ -86,6 +86,8 @@ JAW_MARGIN = 0.02
 FINGER_THICKNESS = 0.015
 #: Round things are tried from this many directions over half a turn.
 JAW_ANGLES = 8
+#: Neighbours farther than this from the grasped thing cannot meet the open fingers, metres.
+OBSTACLE_RADIUS = 0.5
 #: Clearance beyond which a jaw direction is as good as any other, metres.
 JAW_ROOM = 0.03
 #: An object is released this high above its support, metres.
@@ -530,13 +532,13 @@ class Controller:
     def _obstacles(self, name: str, tips_z: float):
         """Clearance functions (metres, negative inside) of what the open fingers must miss."""
         out = []
+        here = self._body_pose(self._thing(name)[0])[0][:2]
         for o, body in self.world.objects.items():
             if o == name or o in self.liquids:
                 continue
             p, _ = self._body_pose(body)
             ex = self.world.object_specs[o].extents
-            if p[2] + ex[2] / 2 > tips_z and np.linalg.norm(p[:2] - np.asarray(self._body_pose(
-                    self._thing(name)[0])[0][:2])) < 0.5:  # fmt: skip
+            if p[2] + ex[2] / 2 > tips_z and np.linalg.norm(p[:2] - here) < OBSTACLE_RADIUS:
                 r = max(ex[:2]) / 2
                 out.append(lambda q, p=p[:2], r=r: float(np.linalg.norm(q - p) - r))
         place = self.world.places[self.at]

@@ -157,8 +157,7 @@ class World:
 
     def apply_fields(self, physics: mjcf.Physics) -> None:
         """Sets the world's own forces for the next steps: the pull of magnetic strips."""
-        if any(p.magnet is not None for p in self.places.values()):
-            magnet_forces(self, physics)
+        magnet_forces(self, physics)
 
     def run(self, physics: mjcf.Physics, seconds: float, chunk: int = FIELD_CHUNK) -> None:
         """Steps ``seconds`` of simulated time with the world's fields (no robot control)."""
