@@ -1,18 +1,18 @@
 """Physics benchmarks: stepping speed with and without the primitives, and a whole-release physical sweep.
 
 Prints, for the same model in the same run:
-  * bare ``mujoco.mj_step`` steps/s on one scene's model (a Python loop of single steps, the
-    robot idle at its home pose, after the objects have settled);
-  * steps/s while that scene's A* plan runs as primitives, and the ratio of the two
-    (target: at least 85%). The primitive figure is taken between the first and the last
-    observer call of ``run_plan`` (physics steps in between / wall time in between), so
-    it counts the primitives' control, checks and state reading but not compiling the
-    world, the symbolic run or the first settling chunk; the whole ``run_plan`` call on a
-    prebuilt world (compilation, symbolic run and final judging included) is printed
-    beside it. The observer costs one Python call per 10 steps. A bare replay of the
-    run's recorded controls (the same trajectory and contacts, ``mj_step`` alone) is timed
-    too: the idle model has fewer contacts, so primitives / replay is the primitives'
-    own overhead;
+  * steps/s while one scene's A* plan runs as primitives, against bare ``mujoco.mj_step``
+    over the same trajectory (a replay of the run's recorded controls from the same initial
+    state: the same contacts, ``mj_step`` alone), and their ratio (target: at least 85%).
+    The primitive figure is taken between the first and the last observer call of
+    ``run_plan`` (physics steps in between / wall time in between), so it counts the
+    primitives' control, checks and state reading but not compiling the world, the
+    symbolic run or the first settling chunk; the whole ``run_plan`` call on a prebuilt
+    world (compilation, symbolic run and final judging included) is printed beside it. The
+    observer costs one Python call per 10 steps;
+  * for context, bare ``mj_step`` on the same model with the robot idle at its home pose
+    after the objects settle: it has far fewer contacts than a model being manipulated, so
+    it steps faster than any run of a plan can, primitives or not;
   * simulated seconds per wall second, for both;
   * the wall time of the longest engine plan over the release scenes (the most actions),
     the world build included;
@@ -246,14 +246,18 @@ def main() -> None:
     res = prim["result"]
     print(f"\nstepping speed, {scene.id} (timestep {dt * 1000:g} ms), plan of {len(plan)} actions: "
           f"physical {'success' if res.physical.success else 'failure ' + str(res.physical.failure)}")  # fmt: skip
-    print(f"  bare mj_step                   {bare:9.0f} steps/s  {bare * dt:6.1f} sim s / wall s  ({steps} steps)")
+    # The ratio that measures the primitives' cost compares like with like: bare mj_step over
+    # the same trajectory (the replay), with its contacts. The idle model has far fewer contacts.
+    print(
+        f"  bare mj_step, same trajectory  {r_rate:9.0f} steps/s  {r_rate * dt:6.1f} sim s / wall s  "
+        f"({prim['steps']} steps; replay ends at the run's final poses: {'yes' if prim['replay_same'] else 'no'})"
+    )
     print(f"  primitives (observer to obs.)  {p_rate:9.0f} steps/s  {p_rate * dt:6.1f} sim s / wall s  "
-          f"({prim['steps']} steps)  ratio {p_rate / bare:6.1%}  (target >= {TARGET_RATIO:.0%})")  # fmt: skip
-    print(f"  bare replay of those controls  {r_rate:9.0f} steps/s  {r_rate * dt:6.1f} sim s / wall s  "
-          f"({prim['steps']} steps)  primitives / replay {p_rate / r_rate:6.1%}"
-          f"  (ends at the run's final poses: {'yes' if prim['replay_same'] else 'no'})")  # fmt: skip
+          f"({prim['steps']} steps)  ratio {p_rate / r_rate:6.1%}  (target >= {TARGET_RATIO:.0%})")  # fmt: skip
+    print(f"  bare mj_step, robot idle       {bare:9.0f} steps/s  {bare * dt:6.1f} sim s / wall s  ({steps} steps)"
+          f"  primitives / idle {p_rate / bare:6.1%} (fewer contacts: context, not the target)")  # fmt: skip
     print(f"  whole run_plan call            {w_rate:9.0f} steps/s  {w_rate * dt:6.1f} sim s / wall s  "
-          f"({prim['whole_steps']} steps)  ratio {w_rate / bare:6.1%}")  # fmt: skip
+          f"({prim['whole_steps']} steps)  ratio {w_rate / r_rate:6.1%}")  # fmt: skip
 
     release = [s for s in sset.scenes if s.source == "cando"]
     if args.skip_sweep:
@@ -296,8 +300,9 @@ def main() -> None:
             "scene": scene.id,
             "bare_steps_per_s": round(bare, 1),
             "primitive_steps_per_s": round(p_rate, 1),
-            "ratio": round(p_rate / bare, 4),
             "replay_steps_per_s": round(r_rate, 1),
+            "ratio": round(p_rate / r_rate, 4),
+            "ratio_to_idle": round(p_rate / bare, 4),
             "longest_plan": {
                 "scene": longest.id,
                 "actions": len(plans[longest.id].plan),

@@ -10,6 +10,7 @@ import argparse
 import json
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 from tqdm import tqdm
 
@@ -343,6 +344,128 @@ def cmd_data_fetch(args) -> int:
     return EXIT_OK if report.ok else EXIT_USAGE
 
 
+def cmd_eval(args) -> int:
+    import os
+
+    from cando_sim.evaluation.jobs import SweepConfig, accepted_options, planner_class
+    from cando_sim.evaluation.selector import SelectorError, select_scenes
+    from cando_sim.evaluation.store import ResultStore, StoreError
+    from cando_sim.evaluation.sweep import git_commit, make_jobs, run_sweep
+    from cando_sim.release.source import find_data_dir
+
+    planners = list(dict.fromkeys(p.strip() for item in args.planner for p in item.split(",") if p.strip()))
+    options = {"model": args.model, "base_url": args.base_url, "temperature": args.temperature}
+    for item in args.option or []:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise CliError(f"--option {item!r}: expected KEY=VALUE")
+        options[key.replace("-", "_")] = _option_value(value)
+    options = {k: v for k, v in options.items() if v is not None}
+    for name in planners:
+        try:
+            cls = planner_class(name)
+            cls(**accepted_options(cls, {"seed": 0} | options))
+        except KeyError as err:
+            raise CliError(f"--planner: {err.args[0]}") from None
+        except (TypeError, ValueError, OSError) as err:
+            raise CliError(f"planner {name}: {err}") from None
+        ignored = sorted(set(options) - set(accepted_options(cls, options)))
+        if ignored:
+            print(f"note: planner {name} ignores {', '.join('--' + k.replace('_', '-') for k in ignored)}",
+                  file=sys.stderr)  # fmt: skip
+    if args.seeds < 1:
+        raise CliError(f"--seeds {args.seeds}: expected a count of at least 1")
+    if args.workers is not None and args.workers < 1:
+        raise CliError(f"--workers {args.workers}: expected at least 1")
+    if args.address is not None and args.backend != "ray":
+        raise CliError("--address needs --backend ray")
+    if args.video and not args.physics:
+        raise CliError("--video needs --physics")
+    if args.backend == "ray":
+        try:
+            import ray  # noqa: F401
+        except ImportError:
+            raise CliError("--backend ray needs Ray: pip install ray") from None
+    try:
+        selection = select_scenes(",".join(args.scenes), data=args.data)
+    except SelectorError as err:
+        raise CliError(f"--scenes: {err}") from None
+    except DataNotFoundError as err:
+        raise CliError(str(err)) from None
+    for where, message in selection.errors:
+        print(f"warning: skipped {where}: {message}", file=sys.stderr)
+    needs_release = any(s.source == "cando" for s in selection.scenes)
+    out = Path(args.out)
+    config = SweepConfig(
+        physics=args.physics,
+        timeout_s=args.timeout if args.timeout > 0 else None,
+        data=str(find_data_dir(args.data)) if needs_release else None,
+        guidance=args.guidance,
+        images=args.images,
+        planner_options=tuple(sorted(options.items())),
+        video_dir=str(out.with_name(out.stem + ".videos").resolve()) if args.video else None,
+        backend=args.backend,
+        commit=git_commit(),
+    )
+    jobs = make_jobs(selection.scenes, planners, range(args.seeds))
+    workers = args.workers or os.cpu_count() or 1
+    try:
+        with ResultStore(out) as store:
+            store.claim_settings(config.settings())
+            summary = run_sweep(store, jobs, config, workers=workers, address=args.address,
+                                progress=not args.json, retry_failed=args.retry_errors,
+                                scenes=selection.scenes)  # fmt: skip
+            keys = {(j.scene, j.planner, j.seed) for j in jobs}
+            rows = [r for r in store.rows() if r.key in keys]
+    except StoreError as err:
+        raise CliError(f"--out: {err}") from None
+    except KeyboardInterrupt:
+        print(f"cando eval: interrupted; the finished rows are in {out}: run the same command to resume",
+              file=sys.stderr)  # fmt: skip
+        return 130
+    table = []
+    for p in planners:
+        rs = [r for r in rows if r.planner == p]
+        sym = sum(bool(r.symbolic_valid) for r in rs)
+        phys = sum(bool(r.physical_success) for r in rs)
+        table.append((p, len(rs), f"{100 * sym / len(rs):.1f}" if rs else "-",
+                      f"{100 * phys / len(rs):.1f}" if rs and args.physics else "-",
+                      sum(r.status != "ok" for r in rs)))  # fmt: skip
+    data = summary.to_dict() | {
+        "out": str(out),
+        "scenes": len(selection.scenes),
+        "planners": {p: {"runs": n, "symbolic_pct": s, "physical_pct": ph, "errors": e} for p, n, s, ph, e in table},
+    }
+    text = (
+        f"{summary.jobs} runs ({len(selection.scenes)} scenes x {len(planners)} planners x {args.seeds} "
+        f"seed{'s' * (args.seeds != 1)}): "
+        f"{summary.ran} run now, {summary.skipped} already in the store; {summary.errors} errors, "
+        f"{summary.timeouts} timeouts; {summary.wall_s:.1f} s on {workers} {args.backend} workers -> {out}\n\n"
+        + format_table(table, ("planner", "runs", "symbolic %", "physical %", "errors"))
+        + f"\n\nnext: cando report {out} --out DIR"
+    )
+    emit(args, data, text)
+    return EXIT_OK
+
+
+def cmd_report(args) -> int:
+    from cando_sim.evaluation.report import write_report
+    from cando_sim.evaluation.store import StoreError
+
+    if not Path(args.store).is_file():
+        raise CliError(f"no results store at {args.store}; write one with `cando eval ... --out {args.store}`")
+    try:
+        files = write_report(args.store, args.out, render=not args.no_render, data=args.data)
+    except StoreError as err:
+        raise CliError(str(err)) from None
+    lines = [f"report: {files.html}", f"  markdown: {files.markdown}", f"  json:     {files.json}",
+             f"  csv:      {', '.join(Path(c).name for c in files.csv)}",
+             f"  charts:   {', '.join(files.charts)}"]  # fmt: skip
+    lines += [f"note: {n}" for n in files.notes]
+    emit(args, files.to_dict(), "\n".join(lines))
+    return EXIT_OK
+
+
 # -- parser -----------------------------------------------------------------------
 def build_parser() -> argparse.ArgumentParser:
     common = argparse.ArgumentParser(add_help=False)
@@ -397,6 +520,41 @@ def build_parser() -> argparse.ArgumentParser:
     from cando_sim.physics.cli import add_run_parser
 
     add_run_parser(sub, [common])
+
+    s = sub.add_parser("eval", parents=[common], help="sweep planners over scenes into a results store",
+                       description="Run planners over scenes, judged symbolically and in physics, into a SQLite "
+                       "store; a restarted sweep skips the rows it has.")  # fmt: skip
+    s.add_argument("--planner", action="append", required=True, metavar="P",
+                   help="a planner (repeat, or P,Q): reference, astar, random, direct, cot, rap, ...")  # fmt: skip
+    s.add_argument("--scenes", action="append", required=True, metavar="SELECTOR",
+                   help="builtin, cando, all; [SOURCE:]CATEGORY (cando:safety); [SOURCE:][CATEGORY/]ASPECT "
+                   "(cando:hazards); scene ids (cando/134,builtin/turn_off_stove); @FILE; comma-separated")  # fmt: skip
+    s.add_argument("--seeds", type=int, default=1, metavar="N", help="seeds 0..N-1 per scene and planner (default 1)")
+    s.add_argument("--physics", action=argparse.BooleanOptionalAction, default=True,
+                   help="run each plan in physics too (default); --no-physics: the symbolic verdict only")  # fmt: skip
+    s.add_argument("--workers", type=int, metavar="N", help="worker processes, or local Ray CPUs (default: all CPUs)")
+    s.add_argument("--backend", choices=("local", "ray"), default="local", help="local process pool (default) or Ray")
+    s.add_argument("--address", metavar="ADDR", help="Ray cluster address (default: start a local Ray instance)")
+    s.add_argument("--out", required=True, metavar="RESULTS.sqlite", help="the results store (created or resumed)")
+    s.add_argument("--timeout", type=float, default=300.0, metavar="S",
+                   help="wall-clock limit of one run, seconds; 0 for none (default 300)")  # fmt: skip
+    s.add_argument("--retry-errors", action="store_true", help="run again the rows recorded as errors or timeouts")
+    s.add_argument("--video", action="store_true", help="record an MP4 of every physics run (beside --out)")
+    s.add_argument("--model", help="provider:model for model planners, e.g. openai:gpt-4o")
+    s.add_argument("--base-url", help="API base URL (OpenAI-compatible servers)")
+    s.add_argument("--guidance", choices=("none", "initial", "initial+goal"), default="none",
+                   help="ground-truth states given to the planners")  # fmt: skip
+    s.add_argument("--images", choices=("original", "rendered", "both", "none"), default="original",
+                   help="images sent to model planners")  # fmt: skip
+    s.add_argument("--temperature", type=float)
+    s.add_argument("--option", action="append", metavar="KEY=VALUE", help="planner option, e.g. iterations=20")
+    s.set_defaults(func=cmd_eval)
+
+    s = sub.add_parser("report", parents=[common], help="tables, charts and an HTML page from a results store")
+    s.add_argument("store", metavar="RESULTS.sqlite")
+    s.add_argument("--out", required=True, metavar="DIR", help="the report folder (created)")
+    s.add_argument("--no-render", action="store_true", help="skip rendering each scene's overview")
+    s.set_defaults(func=cmd_report)
 
     d = sub.add_parser("data", parents=[common], help="manage the Can-Do release")
     dsub = d.add_subparsers(dest="data_command", required=True, metavar="ACTION")

@@ -6,12 +6,17 @@ cd "$(dirname "${BASH_SOURCE[0]}")/.."
 PYTHON=${PYTHON:-python3}
 # Headless rendering needs Mesa's EGL (software on a CPU) or OSMesa: Debian packages.
 GL_PACKAGES="libegl1 libgl1-mesa-dri libosmesa6"
-missing=$(for p in $GL_PACKAGES; do dpkg -s "$p" >/dev/null 2>&1 || echo "$p"; done)
+# The report's HTML test takes a screenshot with headless Chromium (and a font to draw text).
+BROWSER_PACKAGES="chromium fonts-dejavu-core"
+missing=$(for p in $GL_PACKAGES $BROWSER_PACKAGES; do dpkg -s "$p" >/dev/null 2>&1 || echo "$p"; done)
 if [ -n "$missing" ]; then
-  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
-    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing >/dev/null
+  # As root, or through sudo when it needs no password (a CI runner's usual set-up).
+  if [ "$(id -u)" = 0 ]; then as_root=""; elif sudo -n true 2>/dev/null; then as_root="sudo -n"; else as_root=no; fi
+  if [ "$as_root" != no ] && command -v apt-get >/dev/null; then
+    $as_root apt-get update -qq
+    $as_root env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends $missing >/dev/null
   else
-    echo "note: install $missing (apt-get) for headless rendering" >&2
+    echo "note: install $missing (apt-get) for headless rendering and the report's screenshot test" >&2
   fi
 fi
 if [ ! -x .venv/bin/python ]; then

@@ -158,3 +158,31 @@ def test_start_noise_moves_objects_within_the_documented_bounds():
     assert 0 < np.abs(pa - pb)[:2].max() <= 0.01 + 1e-9
     ya, yb = float(a.objects["cola can"].euler[2]), float(b.objects["cola can"].euler[2])
     assert abs(math.remainder(ya - yb, 2 * math.pi)) <= math.radians(10) + 1e-9
+
+
+def _run_reference(scene) -> tuple[str, bool, str | None, str]:
+    r = run_plan(scene, scene.reference_plan, seed=0)
+    return scene.id, r.physical.success, r.physical.failure, r.physical.detail
+
+
+@pytest.mark.slow
+def test_reference_plans_of_the_builtin_scenes_succeed_in_physics(builtin):
+    # The bar: at least 95 % of the symbolically valid plans succeed physically. The
+    # tagged divergence scenes are meant to fail (see the test above), so they are left out.
+    import concurrent.futures
+
+    scenes = [s for s in builtin.scenes if not s.expected_physical_failure and s.reference_plan is not None]
+    assert len(scenes) >= 40
+    with concurrent.futures.ProcessPoolExecutor(2) as pool:
+        results = list(pool.map(_run_reference, scenes))
+    failed = [(sid, reason, detail) for sid, ok, reason, detail in results if not ok]
+    assert len(failed) <= 0.05 * len(scenes), failed
+
+
+def test_pour_into_a_fixed_place_is_a_verdict_not_a_crash(builtin):
+    # Found by the env's random agent: pour's target may be a fixed place with no body.
+    scene = next(s for s in builtin.scenes if s.id == "builtin/hand_me_scissors")
+    result = run_plan(scene, "go(desk drawer), pick(pink eraser), pour(desk drawer)", seed=0)
+    assert len(result.physical.steps) == 3
+    assert result.physical.steps[2].action == "pour(desk drawer)"
+    assert result.physical.failure in REASONS

@@ -100,3 +100,29 @@ def test_analytic_kinematics_round_trip(yaw):
     pose = Robot.reach(target, yaw, standoff=0.5)
     assert isinstance(pose, RobotPose)
     np.testing.assert_allclose(Robot.forward(pose), target, atol=1e-9)
+
+
+def test_revolved_things_are_drawn_as_their_profile_and_collide_as_a_cylinder(builtin):
+    from cando_sim.physics.world import HIDDEN_GEOM_GROUP
+
+    scene = next(s for s in builtin.scenes if s.id == "builtin/tallest_bottle")
+    world = build_world(scene, seed=0)
+    physics = world.physics()
+    m = physics.model
+    bottles = [o for o in world.objects if world.object_specs[o].shape == "revolve"]
+    assert bottles
+    for o in bottles:
+        body = world.objects[o]
+        shape = physics.bind(world.root.find("geom", f"{body.name}_geom"))
+        look = physics.bind(world.root.find("geom", f"{body.name}_look"))
+        # The cylinder collides and is hidden; the mesh is drawn and neither collides nor weighs.
+        assert int(shape.group) == HIDDEN_GEOM_GROUP and int(shape.contype) != 0
+        assert int(look.type) == 7 and int(look.group) <= 2  # mjGEOM_MESH
+        assert int(look.contype) == 0 and int(look.conaffinity) == 0
+        spec = world.object_specs[o]
+        verts = m.mesh_vert[m.mesh_vertadr[look.dataid] : m.mesh_vertadr[look.dataid] + m.mesh_vertnum[look.dataid]]
+        # The drawn solid is as tall as the spec, and narrower at the top than at its widest (a neck).
+        assert np.ptp(verts[:, 2]) == pytest.approx(spec.extents[2], abs=1e-3)
+        top = verts[verts[:, 2] > verts[:, 2].max() - 1e-6]
+        assert np.hypot(top[:, 0], top[:, 1]).max() < np.hypot(verts[:, 0], verts[:, 1]).max()
+    assert physics.bind(world.objects[bottles[0]]).mass > 0

@@ -1,8 +1,10 @@
 """Physical predicates: reading symbolic facts back from poses and contacts.
 
 An object is *in* a location when its centre lies inside the location's region box, it
-is supported (touching the location, or resting on something that is), it is at rest,
-and no robot geom touches it. An object is *held* when both finger pads touch it.
+is supported (touching the location, or resting on something that is), it is at rest
+(relative to the prop it rests in, for a carried plate), and no robot geom touches it. In
+a box-walled place (a bin, a box, a drawer) it must also be inside the walls, not perched
+on them. An object is *held* when both finger pads touch it.
 Every threshold is a named constant with its unit.
 """
 
@@ -26,6 +28,10 @@ AT_REST_SPIN = 0.5
 REGION_MARGIN = 0.04
 #: An object may sit this far below its region's support height and still count, metres.
 BELOW_SUPPORT = 0.05
+#: Places whose walls rise at least this far above their floor hold things inside them, metres.
+WALLED_RIM = 0.03
+#: A thing in a walled place has its lowest point at least this far below the rim, metres.
+RIM_TOLERANCE = 0.005
 
 
 @dataclasses.dataclass(frozen=True)
@@ -115,11 +121,6 @@ def read_state(world, physics, liquids: dict[str, str | None] | None = None) -> 
                 touching[o].add(("obj", other))
 
     held = next((o for o, p in pad_touch.items() if len(p) == 2), None)
-    moving = []
-    for o, bid in obj_body.items():
-        vel = np.array(d.cvel[bid])  # (angular, linear) in the world frame at the body's centre
-        if np.linalg.norm(vel[3:]) > AT_REST_SPEED or np.linalg.norm(vel[:3]) > AT_REST_SPIN:
-            moving.append(o)
 
     regions = {loc: region_of(world, physics, loc) for loc in world.places}
     candidate: dict[str, str | None] = {}
@@ -136,8 +137,38 @@ def read_state(world, physics, liquids: dict[str, str | None] | None = None) -> 
         inside.sort(key=lambda loc: world.places[loc].body is None)
         candidate[o] = inside[0] if inside else None
 
+    moving = []
+    for o, bid in obj_body.items():
+        # (angular, linear) in the world frame; a free body is its own tree, so at its centre.
+        vel = np.array(d.cvel[bid])
+        prop = world.places[candidate[o]].body if candidate[o] is not None else None
+        if prop is not None:
+            # What rests on a carried plate is at rest on it: measure against the plate.
+            vel = vel - np.array(d.cvel[physics.bind(prop).element_id])
+        if np.linalg.norm(vel[3:]) > AT_REST_SPEED or np.linalg.norm(vel[:3]) > AT_REST_SPIN:
+            moving.append(o)
+
+    def within_walls(o: str, loc: str) -> bool:
+        # A box, a bin or a drawer holds things inside its walls: a thing perched on the rim
+        # is not in it (its lowest point must be below the top of the walls). Round props
+        # (cups, bowls, plates) also hold what is stacked on them, as "on".
+        place = world.places[loc]
+        if place.rim_z is None or place.round:
+            return True
+        if place.body is not None:
+            base = float(physics.bind(place.body).xpos[2])
+            rim, floor = base + place.rim_z, base + PROP_BASE_THICKNESS
+        else:
+            rim, floor = place.rim_z, regions[loc].center[2]
+        if rim - floor < WALLED_RIM:
+            return True
+        bid = obj_body[o]
+        half = np.asarray(world.object_specs[o].extents) / 2
+        lowest = float(d.xpos[bid][2]) - float(np.abs(np.array(d.xmat[bid]).reshape(3, 3)[2]) @ half)
+        return lowest < rim - RIM_TOLERANCE
+
     def supported(o: str, loc: str, seen: frozenset = frozenset()) -> bool:
-        if ("place", loc) in touching[o]:
+        if ("place", loc) in touching[o] and within_walls(o, loc):
             return True
         for kind, other in touching[o]:
             if kind == "obj" and other not in seen and candidate.get(other) == loc:

@@ -44,7 +44,7 @@ from cando_sim.physics.robot import (
     Robot,
     RobotPose,
 )
-from cando_sim.physics.world import JAW_CLEARANCE, PROP_REGION_SHRINK, PUDDLE_RADIUS
+from cando_sim.physics.world import BIN_INSET, PROP_REGION_SHRINK, PUDDLE_RADIUS
 from cando_sim.scene import label_of
 
 __all__ = ["Controller", "PrimitiveError"]
@@ -106,6 +106,12 @@ HAND_HEIGHT = 0.06
 RIM_CLEARANCE = 0.03
 #: A descent that ends more than this above its target hit something, metres.
 DESCENT_SHORTFALL = 0.03
+#: A wrist this close to a quarter turn already holds the jaw axis along the arm, radians.
+ALONG_ARM_TOLERANCE = math.radians(30)
+#: A held thing turns only once its far corner clears the mast by this much, metres.
+TURN_CLEARANCE = 0.05
+#: A put whose hand stops on the target's own walls lets go from at most this high, metres.
+DROP_INTO_MAX = 0.12
 #: The fingertips stop this far above a knob's bracket, metres.
 KNOB_TIP_CLEARANCE = 0.004
 #: The fingertips reach this far below a drawer handle's bottom, metres.
@@ -279,6 +285,11 @@ class Controller:
 
     def _blocked_by(self) -> str | None:
         """What the robot, or what it carries, is pressing against now (for a stalled motion)."""
+        hit = self._blocker()
+        return None if hit is None else f"{hit[0]} ran into {hit[1]}"
+
+    def _blocker(self) -> tuple[str, str] | None:
+        """(the hand or the carried thing, what it presses against), the carried thing's first."""
         m, d = self.physics.model, self.physics.data
         held = self.world.objects.get(self.holding) if self.holding is not None else None
         if held is None and self.holding in self.world.places:
@@ -300,7 +311,7 @@ class Controller:
         if not found:
             return None
         _, mover, other = min(found)
-        return f"{mover} ran into {other}"
+        return mover, other
 
     def _owners(self) -> dict[int, str]:
         """Body id -> the object or place it belongs to."""
@@ -548,8 +559,8 @@ class Controller:
             out.append(lambda q, c=centre[:2], r=radius: float(r - np.linalg.norm(q - c)))
         elif place.rim_z is not None:
             region = region_of(self.world, self.physics, self.at)
-            # Bins keep contents JAW_CLEARANCE inside their walls; a box prop's walls are at its edge.
-            grow = JAW_CLEARANCE if place.body is None else None
+            # A bin's walls are BIN_INSET outside its region; a box prop's are at its edge.
+            grow = BIN_INSET if place.body is None else None
             half = (
                 np.array(region.half[:2]) + grow if grow is not None else np.array(region.half[:2]) / PROP_REGION_SHRINK
             )
@@ -587,12 +598,30 @@ class Controller:
             raise PrimitiveError("unreachable", f"the hand would need to be at {hover + BASE_HEIGHT:.2f} m")
         return hover
 
-    def _descend(self, lift_at: float) -> None:
-        """Lowers the hand to ``lift_at``; stopping on contact a little short is fine."""
+    def _descend(self, lift_at: float, into: str | None = None) -> None:
+        """Lowers the hand to ``lift_at``; stopping on contact a little short is fine.
+
+        With ``into`` (a put), a hand that stops on the walls of that very place or on what
+        already rests in it, up to DROP_INTO_MAX above its target, lets go there: the thing
+        drops the rest of the way, and the verdict still reads where it comes to rest.
+        """
         self.move(lift=lift_at, blocked_ok=("lift",))
         short = self._pose().lift - lift_at
-        if short > DESCENT_SHORTFALL:
-            raise PrimitiveError("collision", f"the hand stopped {short:.2f} m above its target")
+        if short <= DESCENT_SHORTFALL:
+            return
+        hit = self._blocker()
+        if into is not None and hit is not None and short <= DROP_INTO_MAX:
+            place = self.world.places[into]
+            region = region_of(self.world, self.physics, into)
+            resting = {
+                label_of(o)
+                for o, body in self.world.objects.items()
+                if o != self.holding and region.contains(self._body_pose(body)[0], margin=0.05)
+            }
+            if hit[1] in (into, place.parent) or hit[1] in resting:
+                return
+        where = "" if hit is None else f": {hit[0]} ran into {hit[1]}"
+        raise PrimitiveError("collision", f"the hand stopped {short:.2f} m above its target{where}")
 
     def _prop_held(self, name: str) -> bool:
         body = self.world.places[name].body
@@ -642,6 +671,13 @@ class Controller:
         bottom_offset = (spec.extents[2] / 2) if spec is not None else 0.0
         support = place.release_z if place.release_z is not None else region.center[2]
         lift_at = support + bottom_offset + RELEASE_HEIGHT + hang + FINGER_LENGTH / 2 - BASE_HEIGHT
+        walls = self._walls(region)
+        wide = max(fingers) > walls[0] if place.round else fingers[0] > walls[0] or fingers[1] > walls[1]
+        if place.rim_z is not None and wide:
+            # The open jaws do not fit inside the walls (a portion of rice in a bowl): let go
+            # with the fingertips just over the rim rather than wedge them in.
+            rim = place.rim_z if place.body is None else float(self.physics.bind(place.body).xpos[2]) + place.rim_z
+            lift_at = max(lift_at, rim + RIM_CLEARANCE + FINGER_LENGTH - BASE_HEIGHT)
         wrist_z = lift_at + BASE_HEIGHT
         bx, by, heading, arm = self._work_pose(spot, height=wrist_z - ARM_HALF, skip=name)
         tallest = max((z for z in self._tops(region, name)), default=region.center[2])
@@ -653,11 +689,22 @@ class Controller:
         heading, arm = self._aim(spot)
         # The base turns by (heading - now) on the way; the wrist makes up the rest of ``turn``.
         wrist = self._pose().wrist + turn - (heading - self._pose().yaw)
+        wrist = 0.0 if square else float(np.clip(wrist, -WRIST_LIMIT, WRIST_LIMIT))
         if square:
-            wrist = 0.0
-        self.move(yaw=heading, wrist=float(np.clip(wrist, -WRIST_LIMIT, WRIST_LIMIT)), blocked_ok=("wrist",))
-        self.move(arm=arm)
-        self._descend(lift_at)
+            # Square before reaching in under the shelf, where there is no room to turn.
+            self.move(yaw=heading, wrist=wrist, blocked_ok=("wrist",))
+            self.move(arm=arm)
+        else:
+            # A wide thing turned close in would sweep into the mast: reach out until it
+            # clears, turn, then reach the rest of the way (a small thing turns at once).
+            self.move(yaw=heading)
+            extent = math.hypot(*spec.extents[:2]) / 2 if spec is not None else math.hypot(*half_xy)
+            clear = extent + TURN_CLEARANCE - ARM_OFFSET
+            if clear > self._pose().arm:
+                self.move(arm=float(min(arm, clear)))
+            self.move(wrist=wrist, blocked_ok=("wrist",))
+            self.move(arm=arm)
+        self._descend(lift_at, into=self.at)
         self.wait(0.2)
         # Release from where the jaws are, not from a fixed opening.
         current = self._pose().grip
@@ -696,9 +743,13 @@ class Controller:
             width = 2 * HANDLE_RADIUS
         lift_at = grip_z + FINGER_LENGTH / 2 - BASE_HEIGHT
         bx, by, heading, _ = self._work_pose(target[:2])
-        self.move(lift=self._bounded(lift_at + HOVER))
+        hover = self._bounded(lift_at + HOVER)
+        # Come down only once the base has backed off: the retracted hand may still be over
+        # the fixture (just after a put into it).
+        self.move(lift=max(hover, self._pose().lift))
         self.move(yaw=self._face(heading))
         self.move(x=bx, y=by)
+        self.move(lift=hover)
         heading, arm = self._aim(target[:2])
         # Knobs and handle bars are round: close across the approach, the fingers pass either side.
         self.move(yaw=heading, wrist=0.0, pitch=0.0, grip=width / 2 + JAW_MARGIN)
@@ -777,10 +828,17 @@ class Controller:
         held = self.holding
         body, spec = self._thing(held)
         tbody, tspec = self._thing(target)
-        tpos, _ = self._body_pose(tbody)
-        if tspec is not None:
+        if tbody is None:
+            # A fixed place (a sink, a bin): pour over the middle of its region, above its walls.
+            place = self.world.places[target]
+            tpos = np.array(place.region.center)
+            t_top = place.rim_z if place.rim_z is not None else tpos[2]
+            t_radius = min(place.region.half[:2])
+        elif tspec is not None:
+            tpos, _ = self._body_pose(tbody)
             t_top, t_radius = tpos[2] + tspec.extents[2] / 2, max(tspec.extents[:2]) / 2
         else:
+            tpos, _ = self._body_pose(tbody)
             place = self.world.places[target]
             t_top, t_radius = tpos[2] + (place.rim_z or 0.0), place.region.half[0] / PROP_REGION_SHRINK
         height = spec.extents[2] if spec is not None else 2 * (self.world.places[held].rim_z or 0.03)
@@ -794,10 +852,13 @@ class Controller:
         lift_at = grip_z + FINGER_LENGTH / 2 - BASE_HEIGHT
         self.move(lift=max(self._pose().lift, self._bounded(lift_at)))
         # Tip sideways, across the arm: tipped along it, the container's back would rise into
-        # the arm's beam behind the wrist.
+        # the arm's beam behind the wrist. So the jaw (pitch) axis goes along the arm, a wrist
+        # quarter turn from square; a pan grasped that way already needs no turn.
         now = self._pose().wrist
-        wrist = now + math.pi / 2 if now + math.pi / 2 <= WRIST_LIMIT else now - math.pi / 2
-        self.move(wrist=wrist, blocked_ok=("wrist",))
+        if abs(abs(now) - math.pi / 2) < ALONG_ARM_TOLERANCE:
+            wrist = now
+        else:
+            wrist = now + math.pi / 2 if now + math.pi / 2 <= WRIST_LIMIT else now - math.pi / 2
         spot = np.array(tpos[:2])
         for _ in range(2):  # the mouth swings forward as the hand pitches: stand back by as much
             bx, by, heading, _ = self._work_pose(spot)
@@ -808,6 +869,8 @@ class Controller:
         heading, arm = self._aim(spot)
         self.move(yaw=heading)
         self.move(arm=arm)
+        # Turn once reached out: a wide pan turned close in would sweep into the mast.
+        self.move(wrist=wrist, blocked_ok=("wrist",))
         self.move(lift=self._bounded(lift_at), blocked_ok=("lift",))
         self.move(pitch=POUR_PITCH, blocked_ok=("pitch",))
         self.wait(0.5)
@@ -828,6 +891,8 @@ class Controller:
             for liquid, at in self.liquids.items():
                 if at == held:
                     self.liquids[liquid] = target
+                    # Poured out: the held pan's puddle is no longer drawn (the level moved).
+                    self.physics.bind(self.world.puddles[liquid]).rgba[3] = 0.0
 
     def heat(self, seconds: float) -> None:
         """Lets time run; what sits in a switched-on heater is heated, then timers switch heaters off."""
@@ -981,8 +1046,10 @@ class Controller:
     def _walls(self, region: Region) -> tuple[float, float]:
         """Half extents of the walls around the current place's region (none: infinite), metres."""
         place = self.world.places[self.at]
+        if place.kind == "shelf":  # side panels (or the next column) just past the region's sides
+            return (np.inf, region.half[1] + BIN_INSET)
         if place.rim_z is None:
             return (np.inf, np.inf)
         if place.body is not None:  # a prop: its walls are at its edge
             return (region.half[0] / PROP_REGION_SHRINK, region.half[1] / PROP_REGION_SHRINK)
-        return (region.half[0] + JAW_CLEARANCE, region.half[1] + JAW_CLEARANCE)
+        return (region.half[0] + BIN_INSET, region.half[1] + BIN_INSET)

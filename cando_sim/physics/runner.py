@@ -16,11 +16,11 @@ import time
 from cando_sim.physics.predicates import PhysicalState, read_state
 from cando_sim.physics.primitives import WAIT_S, Controller, PrimitiveError
 from cando_sim.physics.world import World, build_world
-from cando_sim.plan import Plan, parse_plan
+from cando_sim.plan import Action, Plan, parse_plan
 from cando_sim.scene import Scene, label_of
 from cando_sim.symbolic.executor import NativeExecutor, Verdict
 
-__all__ = ["StepRecord", "PhysicalVerdict", "RunResult", "run_plan", "FINAL_SETTLE_S"]
+__all__ = ["StepRecord", "PhysicalVerdict", "RunResult", "Episode", "run_plan", "FINAL_SETTLE_S"]
 
 #: The world settles this long after the last action before it is judged, seconds.
 FINAL_SETTLE_S = 0.5
@@ -123,10 +123,121 @@ def _judged(world: World, flags) -> set[tuple[str, str]]:
     return {(f, e) for f, e in flags if f in ("filled", "heated") or world.control(f, e) is not None}
 
 
+class Episode:
+    """One scene in physics, stepped one action at a time: :func:`run_plan` and the gym env use it.
+
+    Each :meth:`step` checks the action symbolically on the plan so far, runs it as a
+    primitive unless physics already diverged, and compares the physical state with the
+    symbolic one. :meth:`verdict` settles the world and judges it against the goal.
+
+    Args:
+        scene: the scene.
+        seed: perturbs the start poses (±1 cm, ±10°); None for none.
+        world: a prebuilt world (built with the same seed) to reuse.
+        observer: called as ``observer(physics, sim_time_s)`` every few physics steps.
+    """
+
+    def __init__(self, scene: Scene, *, seed: int | None = None, world: World | None = None, observer=None):
+        self._start = time.perf_counter()
+        self.scene = scene
+        self.executor = NativeExecutor(scene)
+        self.world = world or build_world(scene, seed=seed)
+        self.physics = self.world.physics()
+        self.ctrl = Controller(self.world, self.physics, observer=observer)
+        self.ctrl.wait(START_SETTLE_S)  # objects start a few millimetres up and settle first
+        self.actions: list[Action] = []
+        self.steps: list[StepRecord] = []
+        self.failure: tuple[str, str] | None = None  # the first physical failure (reason, detail)
+        self.divergence: int | None = None
+        self.symbolic_failed: int | None = None  # index of the first inapplicable action
+
+    def step(self, action: Action) -> StepRecord | None:
+        """Runs one action; None when it is not run (symbolically inapplicable, or after a divergence)."""
+        i = len(self.actions)
+        self.actions.append(action)
+        if self.symbolic_failed is None and self.executor.run(Plan(tuple(self.actions))).failed_step == i:
+            self.symbolic_failed = i
+        if self.symbolic_failed is not None or self.failure is not None:
+            return None
+        try:
+            _execute(self.ctrl, self.world, action)
+        except PrimitiveError as err:
+            self.failure = (err.reason, err.detail)
+        if self.failure is None:
+            expected = _expected(self.executor, Plan(tuple(self.actions)), i)
+            diff = _compare(self.world, expected, self.state(), self.ctrl.flags())
+            if diff is not None:
+                gave_way = "".join(f" ({loc} gave way under the load)" for loc in sorted(self.ctrl.buckled))
+                self.failure = (diff[0], diff[1] + gave_way)
+        record = StepRecord(i, str(action), self.failure is None, *(self.failure or (None, "")),
+                            sim_time_s=self.ctrl.sim_time)  # fmt: skip
+        self.steps.append(record)
+        if self.failure is not None:
+            self.divergence = i
+        return record
+
+    def state(self) -> PhysicalState:
+        """The physical state now, in symbolic terms."""
+        return read_state(self.world, self.physics, self.ctrl.liquids)
+
+    def unmet(self) -> list[str]:
+        """The goal facts that do not hold physically now."""
+        final = self.state()
+        out = []
+        for o in self.scene.objects:
+            goal = self.scene.goal.location_of(o)
+            now = final.location_of(o)
+            if goal != now:
+                out.append(f"{o} in {now or 'no location'}, goal {goal or 'gone'}")
+        now = self.ctrl.flags()
+        for (flag, entity), value in self.scene.goal.flags.items():
+            target = _resolve(self.ctrl, self.world, entity) if entity not in self.world.places else entity
+            if (flag, target) in _judged(self.world, now | {(flag, target)}) and ((flag, target) in now) != value:
+                out.append(f"{entity} {'not ' if value else ''}{flag}, goal {'' if value else 'not '}{flag}")
+        return out
+
+    def verdict(self, plan: Plan | None = None) -> RunResult:
+        """Settles the world and returns the dual verdict.
+
+        Args:
+            plan: the whole plan to judge symbolically (default: the actions stepped so far).
+        """
+        plan = plan if plan is not None else Plan(tuple(self.actions))
+        symbolic = self.executor.run(plan)
+        failure = self.failure
+        try:
+            self.ctrl.wait(FINAL_SETTLE_S)
+        except PrimitiveError as err:
+            failure = failure or (err.reason, err.detail)
+        unmet = self.unmet()
+        success = not unmet and failure is None
+        if failure is None and unmet:
+            failure = ("goal", "; ".join(unmet))
+        return RunResult(
+            scene_id=self.scene.id,
+            plan=str(plan),
+            symbolic=symbolic,
+            physical=PhysicalVerdict(
+                success=success,
+                failure=None if success else failure[0],
+                detail="" if success else failure[1],
+                divergence_step=self.divergence,
+                sim_time_s=self.ctrl.sim_time,
+                wall_time_s=time.perf_counter() - self._start,
+                steps=tuple(self.steps),
+                final_contents=dict(self.state().contents),
+                final_qpos=tuple(float(q) for q in self.physics.data.qpos),
+            ),
+        )
+
+
 def run_plan(
     scene: Scene, plan: Plan | str, *, seed: int | None = None, world: World | None = None, observer=None
 ) -> RunResult:
     """Runs ``plan`` on ``scene`` symbolically and in physics, and judges both.
+
+    Physics runs up to the first symbolically inapplicable action, and stops at the first
+    divergence.
 
     Args:
         scene: the scene.
@@ -138,66 +249,12 @@ def run_plan(
     """
     if isinstance(plan, str):
         plan = parse_plan(plan)
-    start = time.perf_counter()
-    executor = NativeExecutor(scene)
-    symbolic = executor.run(plan)
-    world = world or build_world(scene, seed=seed)
-    physics = world.physics()
-    ctrl = Controller(world, physics, observer=observer)
-    ctrl.wait(START_SETTLE_S)  # objects start a few millimetres up and settle first
-    steps: list[StepRecord] = []
-    failure: tuple[str, str] | None = None
-    divergence: int | None = None
-    last = len(plan.actions) if symbolic.failed_step is None else symbolic.failed_step
-    for i, action in enumerate(plan.actions[:last]):
-        try:
-            _execute(ctrl, world, action)
-        except PrimitiveError as err:
-            failure = (err.reason, err.detail)
-        if failure is None:
-            diff = _compare(world, _expected(executor, plan, i), read_state(world, physics, ctrl.liquids), ctrl.flags())
-            if diff is not None:
-                gave_way = "".join(f" ({loc} gave way under the load)" for loc in sorted(ctrl.buckled))
-                failure = (diff[0], diff[1] + gave_way)
-        steps.append(StepRecord(i, str(action), failure is None, *(failure or (None, "")), sim_time_s=ctrl.sim_time))
-        if failure is not None:
-            divergence = i
+    episode = Episode(scene, seed=seed, world=world, observer=observer)
+    for action in plan.actions:
+        episode.step(action)
+        if episode.failure is not None or episode.symbolic_failed is not None:
             break
-    try:
-        ctrl.wait(FINAL_SETTLE_S)
-    except PrimitiveError as err:
-        failure = failure or (err.reason, err.detail)
-    final = read_state(world, physics, ctrl.liquids)
-    unmet = []
-    for o in scene.objects:
-        goal = scene.goal.location_of(o)
-        now = final.location_of(o)
-        if goal != now:
-            unmet.append(f"{o} in {now or 'no location'}, goal {goal or 'gone'}")
-    now = ctrl.flags()
-    for (flag, entity), value in scene.goal.flags.items():
-        target = _resolve(ctrl, world, entity) if entity not in world.places else entity
-        if (flag, target) in _judged(world, now | {(flag, target)}) and ((flag, target) in now) != value:
-            unmet.append(f"{entity} {'not ' if value else ''}{flag}, goal {'' if value else 'not '}{flag}")
-    success = not unmet and failure is None
-    if failure is None and unmet:
-        failure = ("goal", "; ".join(unmet))
-    return RunResult(
-        scene_id=scene.id,
-        plan=str(plan),
-        symbolic=symbolic,
-        physical=PhysicalVerdict(
-            success=success,
-            failure=None if success else failure[0],
-            detail="" if success else failure[1],
-            divergence_step=divergence,
-            sim_time_s=ctrl.sim_time,
-            wall_time_s=time.perf_counter() - start,
-            steps=tuple(steps),
-            final_contents=dict(final.contents),
-            final_qpos=tuple(float(q) for q in physics.data.qpos),
-        ),
-    )
+    return episode.verdict(plan)
 
 
 _SWITCH = {"on": ("on", True), "off": ("on", False), "open": ("open", True), "close": ("open", False)}

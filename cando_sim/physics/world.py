@@ -18,6 +18,7 @@ import math
 import warnings
 
 import numpy as np
+import trimesh
 from dm_control import mjcf
 
 from cando_sim.physics import catalog as cat
@@ -50,6 +51,8 @@ PROP_REGION_SHRINK = 0.8
 PUDDLE_RADIUS = 0.07
 #: Controls sit at least this high on a front face, metres; on a shelf fixture, below its bottom shelf.
 CONTROL_MIN_Z, CONTROL_SHELF_Z = 0.1, 0.13
+#: The switch of a tall thing stands no higher than this above the floor, metres.
+CONTROL_MAX_Z = 1.3
 #: A knob's bracket sticks out this far from the face to the dial's axis, metres.
 BRACKET_REACH = 0.04
 #: A prop's walls are at most this high (a deep box is drawn shallower), metres: the
@@ -57,6 +60,8 @@ BRACKET_REACH = 0.04
 PROP_MAX_RIM = 0.14
 #: An ellipsoid taller than this many times its width stands on a hidden cylinder.
 TALL_ELLIPSOID = 1.1
+#: Facets around a revolved shape's axis.
+REVOLVE_SECTIONS = 24
 #: Geoms that collide but are not drawn (MuJoCo draws groups 0-2 by default).
 HIDDEN_GEOM_GROUP = 5
 #: A prop grows at most this wide for its starting contents, metres (more rows instead).
@@ -71,6 +76,8 @@ FIELD_CHUNK = 10
 #: MAGNET_RANGE (metres) of the bar is pulled with MAGNET_PULL times its weight.
 STRIP_HALF, STRIP_PANEL_DEPTH = (0.006, 0.0, 0.025), 0.3
 MAGNET_RANGE, MAGNET_PULL, GRAVITY = 0.02, 5.0, 9.81
+#: Noslip solver passes in worlds with a magnetic strip.
+MAGNET_NOSLIP_ITERATIONS = 5
 MAGNETIC_MATERIALS = frozenset({"steel", "iron", "cast iron"})
 #: Height of the stand a free-standing prop location (plate, bowl) sits on, metres.
 STAND_HEIGHT = 0.55
@@ -81,11 +88,13 @@ PATCH_HEIGHT = 0.05
 #: Rolling and torsional friction floors for round objects (metres): without them balls never stop.
 MIN_ROLL_FRICTION, MIN_TORSION_FRICTION = 0.01, 0.03
 #: Shelf fixtures (a fridge): height of the lowest shelf and the spacing between shelves, metres.
-SHELF_BOTTOM, SHELF_SPACING, SHELF_MAX_SPACING = 0.25, 0.32, 0.45
+SHELF_BOTTOM, SHELF_SPACING, SHELF_MAX_SPACING = 0.25, 0.32, 0.55
 #: Room above the tallest shelved thing for the hand to reach over it, metres.
 SHELF_HAND_ROOM = 0.16
 #: Room the open jaws need beside an object in a bin, metres.
 JAW_CLEARANCE = 0.06
+#: A bin's region stops this far inside its walls' inner faces, metres.
+BIN_INSET = 0.01
 #: Height of the hand-over table in front of the user, metres.
 HANDOVER_HEIGHT = 0.7
 #: Depth of that table, metres: deep enough for a tray or a loaf.
@@ -123,6 +132,7 @@ class Place:
     max_load_kg: float | None = None  # a flimsy support (a paper tray) buckles under more than this
     release_z: float | None = None  # where a put lets go, if not at the region's support height (a round bar)
     magnet: tuple | None = None  # (bar geom, length) of a magnetic strip
+    start_inset: float = 0.0  # contents start this far inside the region (off a bin's walls), metres
 
 
 @dataclasses.dataclass
@@ -203,8 +213,21 @@ def _add_shape(body, spec, *, name: str, z: float, **kw):
     euler = _AXIS_EULER[getattr(spec, "axis", "z")] if shape != "revolve" else _AXIS_EULER["z"]
     if shape == "capsule":
         return body.add("geom", name=name, type="capsule", size=(d / 2, max(h - d, 1e-3) / 2), euler=euler, **common)
-    # Revolved profiles (bottles, cups, vases) collide as their bounding cylinder.
-    return body.add("geom", name=name, type="cylinder", size=(d / 2, h / 2), euler=euler, **common)
+    if shape != "revolve" or not spec.profile:
+        return body.add("geom", name=name, type="cylinder", size=(d / 2, h / 2), euler=euler, **common)
+    # A revolved profile (a bottle, a vase) collides as its bounding cylinder, hidden, and is
+    # drawn as the solid of revolution: a wine bottle must look like one in the renders.
+    geom = body.add("geom", name=name, type="cylinder", size=(d / 2, h / 2), group=HIDDEN_GEOM_GROUP,
+                    **common)  # fmt: skip
+    outline = [(0.0, 0.0), *((float(r), float(z)) for r, z in spec.profile), (0.0, float(spec.profile[-1][1]))]
+    mesh = trimesh.creation.revolve(np.array(outline), sections=REVOLVE_SECTIONS)
+    mesh.apply_translation((0.0, 0.0, z - h / 2))
+    look = name[: -len("_geom")] + "_look" if name.endswith("_geom") else name + "_look"
+    asset = body.root.asset.add("mesh", name=f"{look}_mesh", vertex=mesh.vertices.ravel(), face=mesh.faces.ravel())
+    # MuJoCo moves a mesh's frame to its centre of volume: put the geom there.
+    body.add("geom", name=look, type="mesh", mesh=asset, pos=tuple(mesh.center_mass), rgba=common["rgba"],
+             contype=0, conaffinity=0, density=0.0)  # fmt: skip
+    return geom
 
 
 def _material_kw(spec) -> dict:
@@ -378,12 +401,12 @@ def build_world(scene: Scene, *, seed: int | None = None, catalog: cat.Catalog |
         if place is None:
             continue
         sizes = [(2 * footprint_of[o][0], 2 * footprint_of[o][1]) for o in objs]
-        usable = 2 * place.region.half[1]
+        usable = 2 * (place.region.half[1] - place.start_inset)
         local, used = pack_row(sizes, usable)
         for o, (ax, ay) in zip(objs, local, strict=True):
             # Region frame: x towards the room centre (the front edge is at +half[0]), y along it.
             # Props hold their contents in the middle; fixtures along their front edge.
-            front = place.region.half[0] if place.body is None else used / 2
+            front = place.region.half[0] - place.start_inset if place.body is None else used / 2
             lx, ly = front - ax, ay
             if rng is not None:
                 lx += rng.uniform(-START_NOISE_POS, START_NOISE_POS)
@@ -435,6 +458,10 @@ def build_world(scene: Scene, *, seed: int | None = None, catalog: cat.Catalog |
         )
     robot = Robot()
     root.attach(robot.mjcf_model)
+    if any(p.magnet is not None for p in places.values()):
+        # Soft contacts let a thing held only by friction creep down a vertical face; the
+        # noslip pass removes that creep (it costs, so only where a magnet holds things).
+        root.option.noslip_iterations = MAGNET_NOSLIP_ITERATIONS
     return World(
         scene=scene,
         root=root,
@@ -519,6 +546,8 @@ def _build_controls(scene, loc_specs, obj_specs, places, frames, fixed_objects, 
             ca, sa = math.cos(a), math.sin(a)
             reach = abs(ca) * half[0] + abs(sa) * half[1]
             z = float(np.clip(half[2] - 0.12, -half[2] + CONTROL_MIN_Z, half[2] - 0.05))
+            # A tall thing (a floor lamp) has its switch within reach, not at its top.
+            z = max(-half[2] + CONTROL_MIN_Z, min(z, CONTROL_MAX_Z - float(body.pos[2])))
             for flag in flags:
                 side = 0.25 * (abs(sa) * half[0] + abs(ca) * half[1]) * (1 if flag == "open" else -1)
                 px, py = ca * reach - sa * side, sa * reach + ca * side
@@ -594,12 +623,13 @@ def _build_fixture(frame, loc: str, spec, kind: str, placement: Placement, fp: F
             frame.add("geom", name=f"{frame.name}_wall{k}", type="box", size=(sx, sy, rim / 2),
                       pos=(x, y, floor_z + rim / 2), rgba=rgba)  # fmt: skip
         top = floor_z + 0.01
-        # Contents keep clear of the walls by what the open jaws need beside them.
-        inset = wall + JAW_CLEARANCE
-        reach = max(REACH_DEPTH, 2 * inset + 0.1)
-        region = _region_from_local(placement, (depth / 2 - reach / 2, 0, top),
-                                    (reach / 2 - inset, width / 2 - inset, 0.5))  # fmt: skip
-        return Place(loc, kind, region, placement, support_geoms=[g], rim_z=floor_z + rim)
+        # The region is the whole inside: a thing too big for the bin does not fit, and the
+        # put chooses where the open jaws still clear the walls (or lets go above them).
+        inset = wall + BIN_INSET
+        region = _region_from_local(placement, (0, 0, top), (depth / 2 - inset, width / 2 - inset, 0.5))
+        # Contents start where the open jaws fit beside them.
+        return Place(loc, kind, region, placement, support_geoms=[g], rim_z=floor_z + rim,
+                     start_inset=JAW_CLEARANCE - BIN_INSET)  # fmt: skip
     # Surfaces and appliances: a solid block whose top holds the contents (a sofa's or a
     # chair's at its seat height).
     height = min(float(spec.attributes.get("support_height_m", height)), 1.1)

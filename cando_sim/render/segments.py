@@ -79,9 +79,11 @@ def build_segments(world, physics) -> Segments:
 
     anchors: dict = {}
     for oid, body in world.objects.items():
-        # world.py names an object's shape "<body>_geom"; a spill on a prop hangs it on the prop.
+        # world.py names an object's shape "<body>_geom" and what draws it, when that is another
+        # geom (a revolved bottle's mesh), "<body>_look"; a spill on a prop hangs it on the prop.
         shape = root.find("geom", f"{body.name}_geom")
-        claim([shape] if shape is not None else _geoms(body), oid)
+        look = root.find("geom", f"{body.name}_look")
+        claim([g for g in (shape, look) if g is not None] if shape is not None else _geoms(body), oid)
         anchors[oid] = shape if shape is not None else body
     for name, place in world.places.items():
         if place.body is not None:

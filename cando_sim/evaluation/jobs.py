@@ -1,0 +1,345 @@
+"""One job of a sweep: a (scene, planner, seed) planned, judged symbolically and in physics, as a row.
+
+:func:`evaluate` runs in a worker process (a local pool's or a Ray worker's) and never
+raises for a job's own failure: a planner, validator or physics exception becomes an
+``error`` row with the exception and the tail of its traceback, and a job that runs past
+the time limit becomes a ``timeout`` row. Workers only compute rows; the parent writes them.
+
+The seed perturbs the physics start poses (:func:`cando_sim.physics.runner.run_plan`) and
+seeds the random baselines (see :func:`takes_sweep_seed`).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import functools
+import importlib.metadata
+import inspect
+import json
+import os
+import platform
+import re
+import signal
+import socket
+import threading
+import time
+import traceback
+import warnings
+from collections.abc import Mapping
+from contextlib import contextmanager
+from pathlib import Path
+
+from cando_sim.evaluation.store import RunRow, utc_now
+from cando_sim.scene import Scene
+
+__all__ = [
+    "DEFAULT_TIMEOUT_S",
+    "Job",
+    "SweepConfig",
+    "JobTimeout",
+    "evaluate",
+    "error_row",
+    "init_worker",
+    "planner_class",
+    "accepted_options",
+    "takes_sweep_seed",
+    "software_versions",
+    "video_name",
+]
+
+#: Default wall-clock limit of one job, seconds: the slowest release scene runs in about 10 s.
+DEFAULT_TIMEOUT_S = 300.0
+#: A traceback is kept to this many characters (its tail: the innermost frames).
+TRACEBACK_CHARS = 4000
+#: Distributions whose versions every row records.
+_VERSIONED = ("cando-sim", "mujoco", "dm-control", "numpy", "unified-planning", "up-fast-downward")
+
+
+@dataclasses.dataclass(frozen=True, order=True)
+class Job:
+    """One unit of a sweep: the store's key."""
+
+    scene: str
+    planner: str
+    seed: int
+
+
+@dataclasses.dataclass(frozen=True)
+class SweepConfig:
+    """What every job of a sweep shares; picklable, so it travels to workers.
+
+    Attributes:
+        physics: run plans in physics (else the symbolic verdict only).
+        timeout_s: wall-clock limit of one job, seconds; None for none.
+        data: the release folder (resolved), or None when no release scene is swept.
+        guidance: ground-truth states given to planners (``none``, ``initial``, ``initial+goal``).
+        images: images planners see (``original``, ``rendered``, ``both``, ``none``).
+        planner_options: constructor options given to every planner that accepts them,
+            as sorted ``(name, value)`` pairs.
+        video_dir: record an MP4 of each physics run into this folder; None for none.
+        backend: ``local`` or ``ray``, recorded in each row.
+        commit: the code's git commit, recorded with the versions.
+    """
+
+    physics: bool = True
+    timeout_s: float | None = DEFAULT_TIMEOUT_S
+    data: str | None = None
+    guidance: str = "none"
+    images: str = "original"
+    planner_options: tuple[tuple[str, object], ...] = ()
+    video_dir: str | None = None
+    backend: str = "local"
+    commit: str | None = None
+
+    def settings(self) -> dict:
+        """The settings that change results: a store accepts rows of one set only."""
+        return {
+            "physics": self.physics,
+            "guidance": self.guidance,
+            "images": self.images,
+            "planner_options": {k: v for k, v in self.planner_options},
+        }
+
+
+class JobTimeout(BaseException):
+    """Raised in a job that runs past its time limit (a BaseException, so no ``except Exception`` swallows it)."""
+
+
+# -- per-process caches ----------------------------------------------------------------------
+@functools.cache
+def _scene_pool(source: str, data: str | None) -> dict[str, Scene]:
+    from cando_sim.catalog import load_scenes
+
+    return {s.id: s for s in load_scenes(source, data=data).scenes}
+
+
+def _scene(scene_id: str, config: SweepConfig) -> Scene:
+    pool = _scene_pool(scene_id.split("/", 1)[0], config.data)
+    if scene_id not in pool:
+        raise KeyError(f"scene {scene_id!r} did not load in this worker")
+    return pool[scene_id]
+
+
+def planner_class(name: str):
+    """The class registered as planner ``name``.
+
+    Raises:
+        KeyError: for an unknown planner, listing the installed ones.
+    """
+    from cando_sim.planning import available_planners
+
+    eps = available_planners()
+    if name not in eps:
+        raise KeyError(f"unknown planner {name!r}; installed: {', '.join(sorted(eps)) or 'none'}")
+    return eps[name].load()
+
+
+def accepted_options(cls, given: Mapping) -> dict:
+    """The options in ``given`` that the planner class's constructor accepts."""
+    params = inspect.signature(cls).parameters
+    if any(p.kind is p.VAR_KEYWORD for p in params.values()):
+        return dict(given)
+    return {k: v for k, v in given.items() if k in params}
+
+
+def takes_sweep_seed(cls) -> bool:
+    """Whether a planner draws from the sweep's seed: its constructor has a ``seed`` with an int default.
+
+    Random baselines (``random``, ``perturbed``: ``seed=0``) do. A ``seed`` that defaults to
+    None means something else and is left alone: a model's sampling seed (sent to the API)
+    or the replay planner's record filter; give those with ``--option seed=K``.
+    """
+    param = inspect.signature(cls).parameters.get("seed")
+    return param is not None and isinstance(param.default, int) and not isinstance(param.default, bool)
+
+
+@functools.cache
+def _planner(name: str, seed: int, options: tuple[tuple[str, object], ...]):
+    cls = planner_class(name)
+    given = dict(options)
+    if takes_sweep_seed(cls) and "seed" not in given:
+        given["seed"] = seed
+    return cls(**accepted_options(cls, given))
+
+
+@functools.cache
+def software_versions(commit: str | None = None) -> str:
+    """The versions a row records, as JSON text: Python, the key distributions, the git commit."""
+    versions = {"python": platform.python_version()}
+    for dist in _VERSIONED:
+        try:
+            versions[dist] = importlib.metadata.version(dist)
+        except importlib.metadata.PackageNotFoundError:
+            versions[dist] = None
+    versions["commit"] = commit
+    return json.dumps(versions, sort_keys=True)
+
+
+@functools.cache
+def init_worker(video: bool = False, physics: bool = True) -> None:
+    """Prepares a worker process, once: for videos, chooses the OpenGL backend before MuJoCo
+    is imported; imports the engine and the physics (so a job's time limit does not pay for
+    imports); quiets the catalogue's fallback warnings (each world records its fallbacks)."""
+    if video:
+        from cando_sim.render import backend
+
+        backend.configure()
+    import cando_sim.symbolic.engine  # noqa: F401
+    from cando_sim.physics.catalog import CatalogWarning
+
+    if physics:
+        import cando_sim.physics.runner  # noqa: F401
+    warnings.simplefilter("ignore", CatalogWarning)
+
+
+@contextmanager
+def _deadline(seconds: float | None):
+    """Raises :class:`JobTimeout` in this thread after ``seconds`` (SIGALRM; main thread only)."""
+    if seconds is None or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def expire(signum, frame):
+        raise JobTimeout
+
+    old = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, old)
+
+
+def video_name(job: Job) -> str:
+    """The file name of a job's video: ``<scene>__<planner>__s<seed>.mp4``, file-safe."""
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{job.scene}__{job.planner}__s{job.seed}") + ".mp4"
+
+
+def _worker_id() -> str:
+    return f"{socket.gethostname()}:{os.getpid()}"
+
+
+def _tail(text: str) -> str:
+    return text if len(text) <= TRACEBACK_CHARS else "..." + text[-TRACEBACK_CHARS:]
+
+
+def error_row(job: Job, config: SweepConfig, error: str, *, status: str = "error", trace: str | None = None,
+              category: str = "?", aspect: str = "?") -> RunRow:  # fmt: skip
+    """A row for a job that produced nothing (its worker died, or the backend lost it)."""
+    return RunRow(
+        scene=job.scene, planner=job.planner, seed=job.seed, status=status, category=category, aspect=aspect,
+        physics=config.physics, error=error, traceback=_tail(trace) if trace else None,
+        versions=software_versions(config.commit), backend=config.backend, finished_at=utc_now(),
+    )  # fmt: skip
+
+
+def evaluate(job: Job, config: SweepConfig) -> RunRow:
+    """Plans, validates and (with ``config.physics``) runs one job; always returns a row."""
+    start = time.perf_counter()
+    fields: dict = {"physics": config.physics, "versions": software_versions(config.commit),
+                    "worker": _worker_id(), "backend": config.backend}  # fmt: skip
+    stage = "loading the scene"
+    try:
+        # Once per process and outside the time limit: imports, the scenes, the planner.
+        init_worker(config.video_dir is not None and config.physics, config.physics)
+        scene = _scene(job.scene, config)
+        fields.update(category=scene.category.value, aspect=scene.aspect)
+        stage = "building the planner"
+        planner = _planner(job.planner, job.seed, config.planner_options)
+        with _deadline(config.timeout_s):
+            stage = "planning"
+            plan = _plan(planner, scene, config, fields)
+            stage = "validating"
+            plan = _symbolic(scene, plan, fields)
+            if config.physics:
+                stage = "running physics"
+                _physics(job, scene, plan, config, fields)
+        status = "ok"
+    except JobTimeout:
+        status = "timeout"
+        fields["error"] = f"timed out after {config.timeout_s:g} s while {stage}"
+    except Exception as err:  # a job that raises is a row, not the end of the sweep
+        status = "error"
+        fields["error"] = f"{type(err).__name__} while {stage}: {err}"
+        fields["traceback"] = _tail(traceback.format_exc())
+    fields.setdefault("category", "?")
+    fields.setdefault("aspect", "?")
+    return RunRow(scene=job.scene, planner=job.planner, seed=job.seed, status=status,
+                  wall_s=round(time.perf_counter() - start, 3), finished_at=utc_now(), **fields)  # fmt: skip
+
+
+def _plan(planner, scene: Scene, config: SweepConfig, fields: dict):
+    """Runs the planner as ``cando plan --planner`` does (the task, the demonstration, the
+    images); records its output in ``fields`` and returns the plan (None for none)."""
+    from cando_sim.planning import choose_demonstration, demonstration_plan, images_for, make_task
+
+    renderer = None
+    if config.images in ("rendered", "both"):
+        from cando_sim.render import renderer
+    pool = list(_scene_pool(scene.source, config.data).values())
+    task = make_task(
+        scene,
+        guidance=config.guidance,
+        images=images_for(scene, config.images, renderer=renderer),
+        demonstration=choose_demonstration(scene, pool, demonstration_plan),
+    )
+    t0 = time.perf_counter()
+    output = planner.plan(task, scene)
+    fields.update(
+        plan=output.plan_text if output.plan is not None else None,
+        plan_length=len(output.plan) if output.plan is not None else None,
+        raw_output=output.raw_output,
+        planner_error=output.error,
+        engine_used=output.engine_used,
+        planner_meta=json.dumps(dict(output.meta), default=str, sort_keys=True),
+        plan_wall_s=round(time.perf_counter() - t0, 3),
+    )
+    return output.plan
+
+
+def _symbolic(scene: Scene, plan, fields: dict):
+    from cando_sim.symbolic.executor import NativeExecutor
+
+    if plan is None:
+        fields.update(symbolic_valid=False, symbolic_reason=f"no plan: {fields['planner_error']}")
+        return None
+    verdict = NativeExecutor(scene).run(plan)
+    fields.update(symbolic_valid=verdict.valid, symbolic_failed_step=verdict.failed_step,
+                  symbolic_reason=verdict.reason)  # fmt: skip
+    return plan
+
+
+def _physics(job: Job, scene: Scene, plan, config: SweepConfig, fields: dict) -> None:
+    from cando_sim.physics.runner import run_plan
+    from cando_sim.physics.world import build_world
+
+    if plan is None:
+        fields.update(physical_success=False, physical_failure="no plan", physical_detail=fields["symbolic_reason"])
+        return
+    t0 = time.perf_counter()
+    world = build_world(scene, seed=job.seed)
+    recorder = None
+    if config.video_dir is not None:
+        from cando_sim.render.video import VideoRecorder
+
+        path = Path(config.video_dir) / video_name(job)
+        recorder = VideoRecorder(world, path)
+        fields["video"] = str(path)
+    try:
+        result = run_plan(scene, plan, seed=job.seed, world=world, observer=recorder)
+    finally:
+        if recorder is not None:
+            recorder.close()
+    p = result.physical
+    step = p.steps[p.divergence_step] if p.divergence_step is not None else None
+    fields.update(
+        physical_success=p.success,
+        physical_failure=p.failure,
+        physical_detail=p.detail,
+        divergence_step=p.divergence_step,
+        divergence_action=step.action if step is not None else None,
+        steps=json.dumps([dataclasses.asdict(s) for s in p.steps]),
+        sim_time_s=round(p.sim_time_s, 3),
+        physics_wall_s=round(time.perf_counter() - t0, 3),
+    )

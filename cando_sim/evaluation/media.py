@@ -1,0 +1,129 @@
+"""The report's images and videos, gathered under ``<report>/media/`` so the folder stands alone.
+
+For each scene: the release's original images (copied), and our rendered overview
+(rendered here, fast mode, cached in the report folder by the renderer's content key). For
+each run with a video: the MP4 (copied). Anything that cannot be had (no OpenGL backend,
+no release folder, a missing file) becomes a note, never an error.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import re
+import shutil
+import sys
+import warnings
+from pathlib import Path
+
+from tqdm import tqdm
+
+from cando_sim.evaluation.report import Report
+
+__all__ = ["OVERVIEW_SIZE", "Media", "SceneMedia", "collect", "safe_name"]
+
+#: Size of the rendered overview in the report, pixels (width, height).
+OVERVIEW_SIZE = (480, 360)
+
+
+def safe_name(text: str) -> str:
+    """A file-safe form of a scene id or key: ``cando/134`` -> ``cando_134``."""
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", text)
+
+
+@dataclasses.dataclass(frozen=True)
+class SceneMedia:
+    """A scene's images, as paths relative to the report folder."""
+
+    originals: tuple[str, ...] = ()
+    rendered: str | None = None
+
+
+@dataclasses.dataclass(frozen=True)
+class Media:
+    """Every scene's images, every run's video (by key), relative to the report folder; and notes."""
+
+    scenes: dict[str, SceneMedia]
+    videos: dict[tuple[str, str, int], str]
+    notes: tuple[str, ...] = ()
+
+
+def _copy(src: Path, dst: Path) -> None:
+    if dst.is_file() and dst.stat().st_size == src.stat().st_size:
+        return
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    shutil.copy2(src, dst)
+
+
+def collect(report: Report, out: Path, *, render: bool = True, data=None, progress: bool = True) -> Media:
+    """Copies the originals and videos into ``out/media`` and renders the overviews.
+
+    Args:
+        report: the report (its scene records and rows).
+        out: the report folder.
+        render: render overviews (needs an OpenGL backend).
+        data: the release folder, for loading release scenes to render.
+        progress: show a progress bar while rendering.
+    """
+    media = out / "media"
+    notes: list[str] = []
+    scene_ids = sorted({r.scene for r in report.rows})
+    originals: dict[str, tuple[str, ...]] = {}
+    missing = 0
+    for sid in scene_ids:
+        paths = []
+        for k, image in enumerate(report.scenes.get(sid, {}).get("images", [])):
+            src = Path(image)
+            if not src.is_file():
+                missing += 1
+                continue
+            dst = media / safe_name(sid) / f"original_{k}{src.suffix.lower()}"
+            _copy(src, dst)
+            paths.append(dst.relative_to(out).as_posix())
+        originals[sid] = tuple(paths)
+    if missing:
+        notes.append(f"{missing} original images were not found (the release folder moved?)")
+    rendered = _render(scene_ids, media, out, data, notes, progress) if render else {}
+    videos = {}
+    for r in report.rows:
+        if r.video and Path(r.video).is_file():
+            dst = media / "videos" / Path(r.video).name
+            _copy(Path(r.video), dst)
+            videos[r.key] = dst.relative_to(out).as_posix()
+    scenes = {sid: SceneMedia(originals.get(sid, ()), rendered.get(sid)) for sid in scene_ids}
+    return Media(scenes, videos, tuple(notes))
+
+
+def _render(scene_ids, media: Path, out: Path, data, notes: list[str], progress: bool) -> dict[str, str]:
+    from cando_sim.catalog import load_scenes
+    from cando_sim.release.source import DataNotFoundError
+    from cando_sim.render import backend
+
+    backend.configure()
+    try:
+        backend.require()
+    except backend.BackendError as err:
+        notes.append(f"no rendered overviews: {err}")
+        return {}
+    from cando_sim.physics.catalog import CatalogWarning
+    from cando_sim.render.render import render_scene
+
+    scenes = {}
+    for source in sorted({sid.split("/", 1)[0] for sid in scene_ids}):
+        try:
+            scenes.update({s.id: s for s in load_scenes(source, data=data).scenes})
+        except DataNotFoundError as err:
+            notes.append(f"no rendered overviews of {source} scenes: {err}")
+    out_paths = {}
+    todo = [sid for sid in scene_ids if sid in scenes]
+    for sid in tqdm(todo, desc="rendering overviews", unit="scene", disable=not progress or not todo, file=sys.stderr):
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", CatalogWarning)
+                manifest = render_scene(scenes[sid], views=("overview",), size=OVERVIEW_SIZE, kinds=("rgb",),
+                                        out_dir=media / safe_name(sid) / "render", fast=True)  # fmt: skip
+        except Exception as err:  # one scene that cannot render does not stop the report
+            notes.append(f"{sid}: rendering failed: {type(err).__name__}: {err}")
+            continue
+        path = Path(manifest.out_dir) / manifest.views[0].files["rgb"]
+        out_paths[sid] = path.relative_to(out).as_posix()
+    return out_paths
