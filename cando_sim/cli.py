@@ -467,6 +467,18 @@ def cmd_report(args) -> int:
 
 
 # -- parser -----------------------------------------------------------------------
+def _add_planner_options(s: argparse.ArgumentParser) -> None:
+    """The options of model planners, shared by ``cando plan --planner`` and ``cando eval``."""
+    s.add_argument("--model", help="provider:model, e.g. openai:gpt-4o, anthropic:claude-3-opus-20240229")
+    s.add_argument("--base-url", help="API base URL (OpenAI-compatible servers: vLLM, Ollama, llama.cpp)")
+    s.add_argument("--guidance", choices=("none", "initial", "initial+goal"), default="none",
+                   help="ground-truth states given to the planner (the paper's bottleneck study)")  # fmt: skip
+    s.add_argument("--images", choices=("original", "rendered", "both", "none"), default="original",
+                   help="images sent to the model; none = text only")  # fmt: skip
+    s.add_argument("--temperature", type=float)
+    s.add_argument("--option", action="append", metavar="KEY=VALUE", help="planner option, e.g. iterations=20")
+
+
 def build_parser() -> argparse.ArgumentParser:
     common = argparse.ArgumentParser(add_help=False)
     common.add_argument("--json", action="store_true", help="print JSON instead of a table")
@@ -497,15 +509,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--engine", choices=("astar",), default="astar")
     s.add_argument("--no-cache", action="store_true", help="ignore the engine's plan cache")
     s.add_argument("--planner", help="a planner from policies/ (astar, reference, direct, cot, rap, neuroground, ...)")
-    s.add_argument("--model", help="provider:model, e.g. openai:gpt-4o, anthropic:claude-3-opus-20240229")
-    s.add_argument("--base-url", help="API base URL (OpenAI-compatible servers: vLLM, Ollama, llama.cpp)")
-    s.add_argument("--guidance", choices=("none", "initial", "initial+goal"), default="none",
-                   help="ground-truth states given to the planner (the paper's bottleneck study)")  # fmt: skip
-    s.add_argument("--images", choices=("original", "rendered", "both", "none"), default="original",
-                   help="images sent to the model; none = text only")  # fmt: skip
-    s.add_argument("--temperature", type=float)
+    _add_planner_options(s)
     s.add_argument("--seed", type=int)
-    s.add_argument("--option", action="append", metavar="KEY=VALUE", help="planner option, e.g. iterations=20")
     s.set_defaults(func=cmd_plan)
 
     s = sub.add_parser("stats", parents=[common], help="dataset statistics and engine plan lengths")
@@ -540,14 +545,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="wall-clock limit of one run, seconds; 0 for none (default 300)")  # fmt: skip
     s.add_argument("--retry-errors", action="store_true", help="run again the rows recorded as errors or timeouts")
     s.add_argument("--video", action="store_true", help="record an MP4 of every physics run (beside --out)")
-    s.add_argument("--model", help="provider:model for model planners, e.g. openai:gpt-4o")
-    s.add_argument("--base-url", help="API base URL (OpenAI-compatible servers)")
-    s.add_argument("--guidance", choices=("none", "initial", "initial+goal"), default="none",
-                   help="ground-truth states given to the planners")  # fmt: skip
-    s.add_argument("--images", choices=("original", "rendered", "both", "none"), default="original",
-                   help="images sent to model planners")  # fmt: skip
-    s.add_argument("--temperature", type=float)
-    s.add_argument("--option", action="append", metavar="KEY=VALUE", help="planner option, e.g. iterations=20")
+    _add_planner_options(s)
     s.set_defaults(func=cmd_eval)
 
     s = sub.add_parser("report", parents=[common], help="tables, charts and an HTML page from a results store")
