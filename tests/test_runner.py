@@ -160,7 +160,11 @@ def test_start_noise_moves_objects_within_the_documented_bounds():
     assert abs(math.remainder(ya - yb, 2 * math.pi)) <= math.radians(10) + 1e-9
 
 
-def _run_reference(scene) -> tuple[str, bool, str | None, str]:
+def _run_reference(scene_id: str) -> tuple[str, bool, str | None, str]:
+    # Scenes hold read-only mappings that do not pickle: a worker loads its scene by id.
+    from cando_sim.builtin import load_builtin
+
+    scene = next(s for s in load_builtin().scenes if s.id == scene_id)
     r = run_plan(scene, scene.reference_plan, seed=0)
     return scene.id, r.physical.success, r.physical.failure, r.physical.detail
 
@@ -174,7 +178,7 @@ def test_reference_plans_of_the_builtin_scenes_succeed_in_physics(builtin):
     scenes = [s for s in builtin.scenes if not s.expected_physical_failure and s.reference_plan is not None]
     assert len(scenes) >= 40
     with concurrent.futures.ProcessPoolExecutor(2) as pool:
-        results = list(pool.map(_run_reference, scenes))
+        results = list(pool.map(_run_reference, [s.id for s in scenes]))
     failed = [(sid, reason, detail) for sid, ok, reason, detail in results if not ok]
     assert len(failed) <= 0.05 * len(scenes), failed
 
