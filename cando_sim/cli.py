@@ -213,13 +213,7 @@ def _plan_with_planner(args) -> int:
         images=images,
         demonstration=choose_demonstration(scene, pool, demonstration_plan),
     )
-    given = {"model": args.model, "base_url": args.base_url, "temperature": args.temperature, "seed": args.seed}
-    for item in args.option or []:
-        key, sep, value = item.partition("=")
-        if not sep:
-            raise CliError(f"--option {item!r}: expected KEY=VALUE")
-        given[key.replace("-", "_")] = _option_value(value)
-    given = {k: v for k, v in given.items() if v is not None}
+    given = _given_options(args, seed=args.seed)
     cls = planners[args.planner].load()
     try:
         planner = cls(**_planner_options(cls, given))
@@ -246,6 +240,17 @@ def _plan_with_planner(args) -> int:
     text = f"{data['plan'] or '-'}\n{'VALID' if data['valid'] else 'INVALID'}: {data['reason']}"
     emit(args, data, text)
     return EXIT_OK if data["valid"] else EXIT_INVALID
+
+
+def _given_options(args, **extra) -> dict:
+    """The planner options given on the command line (--model ... and every --option KEY=VALUE)."""
+    given = {"model": args.model, "base_url": args.base_url, "temperature": args.temperature, **extra}
+    for item in args.option or []:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise CliError(f"--option {item!r}: expected KEY=VALUE")
+        given[key.replace("-", "_")] = _option_value(value)
+    return {k: v for k, v in given.items() if v is not None}
 
 
 def _option_value(text: str):
@@ -354,13 +359,7 @@ def cmd_eval(args) -> int:
     from cando_sim.release.source import find_data_dir
 
     planners = list(dict.fromkeys(p.strip() for item in args.planner for p in item.split(",") if p.strip()))
-    options = {"model": args.model, "base_url": args.base_url, "temperature": args.temperature}
-    for item in args.option or []:
-        key, sep, value = item.partition("=")
-        if not sep:
-            raise CliError(f"--option {item!r}: expected KEY=VALUE")
-        options[key.replace("-", "_")] = _option_value(value)
-    options = {k: v for k, v in options.items() if v is not None}
+    options = _given_options(args)
     for name in planners:
         try:
             cls = planner_class(name)
