@@ -154,16 +154,18 @@ class FakeAPI:
                 number = self._answers
         try:
             time.sleep(self.delay)
-            body = self.case.reply(f"answer {number}") if status == 200 else self.case.error(status)
-            data = json.dumps(body).encode()
-            handler.send_response(status)
-            handler.send_header("content-type", "application/json")
-            handler.send_header("content-length", str(len(data)))
-            handler.end_headers()
-            handler.wfile.write(data)
         finally:
+            # Out of flight before the answer goes out: once the client has it, it may send the
+            # next request at once, before this thread would run again (a race under load).
             with self._lock:
                 self.in_flight -= 1
+        body = self.case.reply(f"answer {number}") if status == 200 else self.case.error(status)
+        data = json.dumps(body).encode()
+        handler.send_response(status)
+        handler.send_header("content-type", "application/json")
+        handler.send_header("content-length", str(len(data)))
+        handler.end_headers()
+        handler.wfile.write(data)
 
 
 def _openai_reply(text: str) -> dict:
