@@ -1,10 +1,10 @@
 """Physics: the catalogue of physical things, MuJoCo worlds, scripted primitives and the physical verdict.
 
-dm_control picks its OpenGL backend when first imported, and with ``MUJOCO_GL`` unset it
-tries GLFW, which warns on every headless machine. The backend is chosen first, as the
-renderer does (a ``MUJOCO_GL`` set by the user is kept as it is).
+Importing this package is cheap: it imports neither MuJoCo nor dm_control, so the CLI can
+build its parser (and ``cando scenes`` can run) without probing OpenGL. The modules that
+need MuJoCo import it through :mod:`cando_sim.physics.mj`, which chooses the backend first.
 """
 
-from cando_sim.render import backend as _backend
+from cando_sim.physics.version import PHYSICS_VERSION
 
-_backend.configure()
+__all__ = ["PHYSICS_VERSION"]

@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from dm_control.rl.control import PhysicsError
+from cando_sim.physics.mj import PhysicsError
 
 from cando_sim.physics.controls import (
     DRAWER_TRAVEL_M,

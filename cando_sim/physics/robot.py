@@ -22,7 +22,7 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
-from dm_control import mjcf
+from cando_sim.physics.mj import mjcf
 
 __all__ = ["Robot", "RobotPose", "ROBOT_CONTYPE", "ROBOT_GEOM_GROUP"]
 

@@ -19,7 +19,7 @@ import warnings
 
 import numpy as np
 import trimesh
-from dm_control import mjcf
+from cando_sim.physics.mj import mjcf
 
 from cando_sim.physics import catalog as cat
 from cando_sim.physics.controls import Control, add_drawer, add_knob, set_control

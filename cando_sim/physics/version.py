@@ -1,0 +1,11 @@
+"""The version of the physics: bumped on every change to dynamics or judging.
+
+Results record it (``cando run --json``, ``cando judge --json``, every eval row), so a
+number is never compared across physics that judged differently. History:
+
+* 1: contact primitives for every verb, the pose-and-contact predicates (stop 10).
+* 2: the physical judge: strict regions and supports, upright rule, settling before every
+  check, physics executed independently of the symbolic verdict, flags read from joints.
+"""
+
+PHYSICS_VERSION = 2
