@@ -24,6 +24,8 @@ from cando_sim.scene import Category, Goal, Scene, SceneError, State, assign_goa
 __all__ = ["BuiltinLoad", "load_builtin", "load_scene_file", "schema"]
 
 _SUFFIXES = (".yaml", ".yml", ".json")
+#: Keys whose names are locations (the rest name objects).
+_PLACE_KEYS = ("portable", "heaters", "on_top")
 
 
 @functools.cache
@@ -97,7 +99,7 @@ def load_scene_file(path: str | Path) -> Scene:
         if given is None:
             return frozenset(default)
         given = [names.normalise(n) for n in given]
-        bad = sorted(set(given) - set(pool) - labels if key not in ("portable", "heaters") else set(given) - set(pool))
+        bad = sorted(set(given) - set(pool) - labels if key not in _PLACE_KEYS else set(given) - set(pool))
         if bad:
             raise SceneError(f"unknown names {bad}", source=src, field=key)
         return frozenset(o for o in pool if o in given or label_of(o) in given)
@@ -128,6 +130,7 @@ def load_scene_file(path: str | Path) -> Scene:
         spills=resolve_names("spills", objects, [o for o in objects if names.is_spill(label_of(o))]),
         tools=resolve_names("tools", objects, [o for o in objects if names.is_wiping_tool(label_of(o))]),
         heaters=resolve_names("heaters", initial, [loc for loc in initial if names.is_heater(loc)]),
+        on_top=resolve_names("on_top", initial, []),
         reference_plan=plan,
         tags=frozenset(tags),
         expected_physical_failure=(data.get("physics") or {}).get("why"),

@@ -187,6 +187,8 @@ class Scene:
         spills: object ids that ``wipe`` removes.
         tools: object ids that can wipe.
         heaters: the locations that heat their contents when switched on (microwave, oven).
+        on_top: containers whose goal means resting on top of them, not inside ("stack the
+            plate on the espresso cup"); the physical judge reads it (default: none).
         images: image file paths (absolute where the data folder is known).
         reference_plan: the human plan, if the source has one.
         initial: the initial state.
@@ -213,6 +215,7 @@ class Scene:
     spills: frozenset[str] = frozenset()
     tools: frozenset[str] = frozenset()
     heaters: frozenset[str] = frozenset()
+    on_top: frozenset[str] = frozenset()
     images: tuple[str, ...] = ()
     reference_plan: Plan | None = None
     judgeable: bool = True
@@ -284,9 +287,9 @@ class Scene:
             if f not in FLAGS:
                 raise SceneError(f"unknown flag {f!r}; known: {list(FLAGS)}", source=src, field="flags")
         groups = (("portable", self.portable), ("spills", self.spills), ("tools", self.tools),
-                  ("heaters", self.heaters))  # fmt: skip
+                  ("heaters", self.heaters), ("on_top", self.on_top))  # fmt: skip
         for name, group in groups:
-            pool = locs if name in ("portable", "heaters") else objs
+            pool = locs if name in ("portable", "heaters", "on_top") else objs
             bad = sorted(set(group) - pool)
             if bad:
                 raise SceneError(f"unknown names {bad}", source=src, field=name)

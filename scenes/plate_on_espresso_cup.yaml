@@ -17,3 +17,4 @@ notes: >-
   Once tagged as a physics divergence (a plate "tips off" an espresso cup). In simulation
   a 27 cm plate set down centred on the cup's rim is statically stable (its centre of mass
   is over the support), so the tag was dropped: a divergence tag must be physically true.
+on_top: [small espresso cup]

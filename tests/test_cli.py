@@ -101,3 +101,25 @@ def test_stats_with_engine_prints_the_paper_bins(cando):
 def test_usage_error_exit_code(cando):
     code, _, _ = cando("validate", "cando/4")
     assert code == 2
+
+
+def test_a_command_that_does_not_render_never_probes_opengl(tmp_path):
+    # Building the parser used to import the physics, which probed EGL and OSMesa in two
+    # subprocesses on every call when MUJOCO_GL was unset, even for `cando scenes`.
+    import os
+    import subprocess
+    import sys
+
+    code = (
+        "import subprocess, sys\n"
+        "calls = []\n"
+        "real = subprocess.run\n"
+        "subprocess.run = lambda *a, **k: calls.append(a) or real(*a, **k)\n"
+        "from cando_sim.cli import main\n"
+        "assert main(['scenes', '--source', 'builtin', '--json']) == 0\n"
+        "print('probes', len(calls), 'mujoco' in sys.modules, 'cando_sim.render.backend' in sys.modules)\n"
+    )
+    env = {k: v for k, v in os.environ.items() if k != "MUJOCO_GL"}
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip().splitlines()[-1] == "probes 0 False False"

@@ -9,8 +9,8 @@ import warnings
 import numpy as np
 import pytest
 
+from cando_sim.physics.judge import read_state
 from cando_sim.physics.layout import footprints_overlap
-from cando_sim.physics.predicates import read_state
 from cando_sim.physics.robot import Robot, RobotPose
 from cando_sim.physics.world import build_world
 

@@ -293,6 +293,20 @@ class Spec:
         return self.kind in FIXTURE_KINDS
 
     @property
+    def keep_upright(self) -> bool:
+        """Whether the thing must stand upright to count as put away (the judge's upright rule).
+
+        ``attributes.keep_upright`` decides where it is given (candles). Otherwise vessels
+        drawn as solids of revolution (bottles, glasses, vases, watering cans) and plants
+        keep upright: lying down, they spill or break, and no one would call them put away.
+        (A prop that holds things, a cup or a pot with contents, is held to the same rule by
+        the judge, while it holds them.)
+        """
+        if "keep_upright" in self.attributes:
+            return bool(self.attributes["keep_upright"])
+        return self.shape == "revolve" or bool(self.attributes.get("plant"))
+
+    @property
     def temperature_c(self) -> float | None:
         """The thing's temperature in degrees Celsius where the catalogue states one."""
         return self.attributes.get("temperature_c")

@@ -484,7 +484,7 @@ entries:
   dog food: {kind: object, shape: cylinder, size: [0.18, 0.06], rgba: [0.50, 0.30, 0.15], material: food, mass: 0.4, attributes: {for: dogs}, aliases: [dog kibble, kibble, pet food, bowl of dog food]}
   bone: {kind: object, shape: capsule, axis: x, size: [0.04, 0.22], rgba: [0.95, 0.93, 0.86], material: food, mass: 0.15, aliases: [dog bone]}
   ice: {kind: object, shape: box, size: [0.10, 0.10, 0.05], rgba: [0.85, 0.95, 1.0, 0.6], material: ice, mass: 0.4, attributes: {temperature_c: -5}, aliases: [ice cube, ice cubes]}
-  candle: {kind: object, shape: cylinder, size: [0.07, 0.10], rgba: [0.96, 0.93, 0.84], material: wax, attributes: {flammable: true}}
+  candle: {kind: object, shape: cylinder, size: [0.07, 0.10], rgba: [0.96, 0.93, 0.84], material: wax, attributes: {flammable: true, keep_upright: true}}
 
   # ---------------------------------------------------------------- drinks
   water: {kind: object, shape: revolve, profile: tumbler, size: [0.075, 0.12], rgba: [0.80, 0.90, 1.0, 0.4], material: glass, mass: 0.45, attributes: {liquid: true, drink: true}, aliases: [glass of water]}

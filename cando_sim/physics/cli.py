@@ -34,7 +34,7 @@ from cando_sim.plan import Plan, PlanParseError, parse_plan
 from cando_sim.render.settings import parse_size
 from cando_sim.scene import Scene
 
-__all__ = ["add_run_parser", "cmd_run"]
+__all__ = ["add_run_parser", "cmd_run", "add_judge_parser", "cmd_judge"]
 
 EXIT_OK = 0
 _DESCRIPTION = "Run a plan in physics and print the symbolic and physical verdicts."
@@ -163,7 +163,7 @@ def _text(scene: Scene, plan: Plan, source: str, result, data: dict) -> str:
     lines.append("physical:   SUCCESS" if p.success else f"physical:   FAILURE {p.failure}: {p.detail}")
     if p.divergence_step is not None:
         step = p.steps[p.divergence_step]
-        lines.append(f"divergence: step {step.index}: {step.action} ({step.reason})")
+        lines.append(f"divergence: step {step.index}: {step.action} ({step.reason}: {step.detail})")
     else:
         lines.append("divergence: none")
     speed = p.sim_time_s / p.wall_time_s if p.wall_time_s > 0 else float("inf")
@@ -172,16 +172,72 @@ def _text(scene: Scene, plan: Plan, source: str, result, data: dict) -> str:
         f"time:       {p.sim_time_s:.2f} s simulated in {p.wall_time_s:.2f} s wall ({speed:.1f}x real time{note}); "
         f"world built in {data['build_time_s']:.2f} s"
     )
-    if sym.failed_step is not None and len(p.steps) < n:
-        ran = len(p.steps)
-        lines.append(f"note:       physics ran the {ran} action{'s' * (ran != 1)} before the symbolic failure")
+    if p.failed_step is not None:
+        lines.append(f"note:       physics stopped at step {p.failed_step}, its first physical failure")
     if data["fallbacks"]:
         lines.append(f"note:       generic shapes for: {', '.join(data['fallbacks'])}")
     if data["video"]:
         lines.append(f"video:      {data['video']} ({data['video_frames']} frames), last frame {data['last_frame']}")
     if p.steps:
         rows = [
-            (s.index, s.action, "ok" if s.agrees else s.reason, f"{s.sim_time_s:.2f}", s.detail) for s in p.steps
+            (s.index, s.action, "ok" if s.symbolic_ok else "fails", "ok" if s.physical_ok else s.reason,
+             "yes" if s.agrees else "no", f"{s.sim_time_s:.2f}", s.detail)
+            for s in p.steps
         ]  # fmt: skip
-        lines += ["", format_table(rows, ("#", "action", "physics", "sim s", "detail"))]
+        lines += ["", format_table(rows, ("#", "action", "symbolic", "physics", "agree", "sim s", "detail"))]
     return "\n".join(lines)
+
+
+_JUDGE_DESCRIPTION = "Place objects by hand and print what the physical judge says of every object."
+_JUDGE_EPILOG = """examples:
+  cando judge builtin/round_things_in_bowl --place "marble@glass bowl:0.11,0,0" --json
+  cando judge builtin/spill_cleanup --place "sponge@kitchen counter:0,0,0.1" --static
+  cando judge builtin/tallest_bottle --place "tall blue bottle@shelf:0,0,0:90,0,0"
+
+SPEC is OBJECT@LOCATION:DX,DY,DZ[:ROLL,PITCH,YAW]: DX, DY metres from the centre of the
+location's face along the world's x and y; DZ metres from its support surface to the
+object's lowest point (0 rests on it); ROLL, PITCH, YAW degrees about the world's x, y, z.
+"""
+
+
+def add_judge_parser(subparsers, parents: Sequence[argparse.ArgumentParser] = ()) -> argparse.ArgumentParser:
+    """Adds ``judge`` to a ``cando`` subparsers object and returns its parser."""
+    s = subparsers.add_parser("judge", parents=list(parents), help="place objects by hand and ask the physical judge",
+                              description=_JUDGE_DESCRIPTION, epilog=_JUDGE_EPILOG,
+                              formatter_class=argparse.RawDescriptionHelpFormatter)  # fmt: skip
+    s.add_argument("scene", help="scene id: cando/4, builtin/green_pear, 4 or green_pear")
+    s.add_argument("--place", action="append", default=[], metavar="SPEC",
+                   help="OBJECT@LOCATION:DX,DY,DZ[:ROLL,PITCH,YAW]; repeat for more objects")  # fmt: skip
+    s.add_argument("--static", action="store_true", help="judge as placed: contacts from mj_forward, no time passing")
+    s.add_argument("--seed", type=int, help="perturbs the start poses (default: none)")
+    s.set_defaults(func=cmd_judge)
+    return s
+
+
+def cmd_judge(args) -> int:
+    """Runs ``cando judge``; a malformed SPEC or an unknown name raises :class:`CliError` (exit 2)."""
+    scene = resolve_scene(args)
+    from cando_sim.physics.catalog import CatalogWarning
+    from cando_sim.physics.probe import PlacementError, judge_placed, parse_placement, resolve
+    from cando_sim.physics.world import build_world
+
+    try:
+        placements = [parse_placement(spec) for spec in args.place]
+    except PlacementError as err:
+        raise CliError(f"--place: {err}") from None
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CatalogWarning)
+        world = build_world(scene, seed=args.seed)
+    try:
+        for p in placements:
+            resolve(world, p)
+        data = judge_placed(world, placements, static=args.static)
+    except PlacementError as err:
+        raise CliError(f"--place: {err}") from None
+    data = {"scene": scene.id, **data}
+    rows = [(o, v["location"] or "-", v["reason"]) for o, v in data["objects"].items()]
+    mode = "as placed (static)" if args.static else "after settling"
+    text = f"{scene.id}: judged {mode}, physics version {data['physics_version']}\n"
+    text += format_table(rows, ("object", "location", "why"))
+    emit(args, data, text)
+    return EXIT_OK

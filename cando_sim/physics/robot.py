@@ -22,6 +22,7 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+
 from cando_sim.physics.mj import mjcf
 
 __all__ = ["Robot", "RobotPose", "ROBOT_CONTYPE", "ROBOT_GEOM_GROUP"]

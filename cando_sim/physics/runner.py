@@ -1,11 +1,19 @@
 """Running a plan in physics and judging it by the final poses: the physical half of the dual verdict.
 
-Each action runs as a scripted primitive (:mod:`.primitives`). After every step the
-physical state is mapped back to symbolic facts (:mod:`.predicates`) and compared with
-the symbolic state after the same step; the first step where they differ is the
-divergence step, with a reason (slip, drop, topple, collision, unreachable, timeout,
-instability). The physical verdict compares the final physical state with
-the goal over every object, independently of what the script believes happened.
+Physics executes the plan on its own, without consulting the symbolic check. Each action
+is attempted as a scripted primitive (:mod:`.primitives`); an action whose *physical*
+precondition does not hold (nothing of that name within reach, the hand already full,
+nothing held to put, no switch on that thing) is a physical failure at that step, named
+``precondition``. After every action the world settles (bounded by
+``judge.SETTLE_MAX_S``) and the judge (:mod:`.judge`) checks the action's own physical
+effect: the thing picked is between the pads, the thing put rests in the place, the knob
+reads on. The first step that fails physically ends execution; ``done()`` ends it too.
+
+The symbolic verdict runs beside it, on the same actions. The divergence step, the first
+step where the two judges disagree (one accepts the step and the other does not, or both
+accept it and the states differ), is computed side by side and never steers physics.
+The physical verdict compares the settled final state with the goal over every object
+and every flag physics can show.
 """
 
 from __future__ import annotations
@@ -13,8 +21,10 @@ from __future__ import annotations
 import dataclasses
 import time
 
-from cando_sim.physics.predicates import PhysicalState, read_state
+from cando_sim.physics.controls import control_value
+from cando_sim.physics.judge import SETTLE_MAX_S, SETTLE_QUIET_S, PhysicalState, read_state
 from cando_sim.physics.primitives import WAIT_S, Controller, PrimitiveError
+from cando_sim.physics.version import PHYSICS_VERSION
 from cando_sim.physics.world import World, build_world
 from cando_sim.plan import Action, Plan, parse_plan
 from cando_sim.scene import Scene, label_of
@@ -22,7 +32,7 @@ from cando_sim.symbolic.executor import NativeExecutor, Verdict
 
 __all__ = ["StepRecord", "PhysicalVerdict", "RunResult", "Episode", "run_plan", "FINAL_SETTLE_S"]
 
-#: The world settles this long after the last action before it is judged, seconds.
+#: The world runs this long after the last action, then settles, before it is judged, seconds.
 FINAL_SETTLE_S = 0.5
 #: Objects settle this long before the first action, seconds (as the compile check does).
 START_SETTLE_S = 1.0
@@ -32,7 +42,19 @@ PHYSICAL_VERBS = frozenset({"go", "pick", "put", "open", "close", "on", "off", "
 
 @dataclasses.dataclass(frozen=True)
 class StepRecord:
-    """One executed action: whether physics agreed with symbols afterwards."""
+    """One action, as both judges saw it.
+
+    Attributes:
+        index: 0-based step.
+        action: the action's text.
+        agrees: both judges accept the step and their states match, or both reject it.
+        reason: the physical failure (``precondition``, ``slip``, ``collision``, ...), or
+            else the kind of disagreement, or None.
+        detail: what happened, in words.
+        sim_time_s: simulated time at the end of the step.
+        physical_ok: the step succeeded physically.
+        symbolic_ok: the step was symbolically applicable.
+    """
 
     index: int
     action: str
@@ -40,11 +62,23 @@ class StepRecord:
     reason: str | None = None
     detail: str = ""
     sim_time_s: float = 0.0
+    physical_ok: bool = True
+    symbolic_ok: bool = True
 
 
 @dataclasses.dataclass(frozen=True)
 class PhysicalVerdict:
-    """The physical verdict: success from the final poses, and what went wrong first."""
+    """The physical verdict: success from the final poses, and what went wrong first.
+
+    Attributes:
+        success: every executed step succeeded physically and the settled final state
+            meets the goal.
+        failure: the first physical failure's reason (or ``goal`` for unmet goal facts).
+        detail: what happened.
+        failed_step: the step that failed physically, or None.
+        divergence_step: the first step where the two judges disagree, or None.
+        final: object id -> {"location", "reason"} as the judge read the final state.
+    """
 
     success: bool
     failure: str | None
@@ -55,6 +89,9 @@ class PhysicalVerdict:
     steps: tuple[StepRecord, ...]
     final_contents: dict[str, tuple[str, ...]]
     final_qpos: tuple[float, ...] = ()
+    failed_step: int | None = None
+    final: dict[str, dict] = dataclasses.field(default_factory=dict)
+    physics_version: int = PHYSICS_VERSION
 
 
 @dataclasses.dataclass(frozen=True)
@@ -71,8 +108,15 @@ class RunResult:
         return {
             "scene": self.scene_id,
             "plan": self.plan,
+            "physics_version": p.physics_version,
             "symbolic": self.symbolic.to_dict(),
-            "physical": {"success": p.success, "failure": p.failure, "detail": p.detail},
+            "physical": {
+                "success": p.success,
+                "failure": p.failure,
+                "detail": p.detail,
+                "failed_step": p.failed_step,
+                "final": p.final,
+            },
             "divergence_step": p.divergence_step,
             "sim_time_s": round(p.sim_time_s, 3),
             "wall_time_s": round(p.wall_time_s, 3),
@@ -80,16 +124,11 @@ class RunResult:
         }
 
 
-def _expected(executor: NativeExecutor, plan: Plan, upto: int):
-    prefix = Plan(plan.actions[: upto + 1])
-    return executor.final_state(prefix)
+def _compare(world: World, expected, actual: PhysicalState) -> tuple[str, str] | None:
+    """The first difference between a symbolic and a physical state, as (kind, detail).
 
-
-def _compare(world: World, expected, actual: PhysicalState, flags: frozenset) -> tuple[str, str] | None:
-    """The first difference between a symbolic and a physical state, as (reason, detail).
-
-    ``flags`` are the flags that hold physically; only flags physics can show are compared
-    (switches and doors with a control, fills and heat).
+    Only flags physics can show are compared (switches and doors with a control, fills
+    and heat).
     """
     for loc, objs in expected.contents.items():
         have = set(actual.contents.get(loc, ()))
@@ -97,24 +136,25 @@ def _compare(world: World, expected, actual: PhysicalState, flags: frozenset) ->
             if o in have:
                 continue
             if actual.held == o:
-                return "drop", f"{o} is still in the jaws, expected in {loc}"
+                return "state", f"{o} is in the jaws, symbolically in {loc}"
             where = actual.location_of(o)
-            if where is not None:
-                return "collision", f"{o} is in {where}, expected in {loc}"
-            return ("topple" if o not in actual.moving else "drop"), f"{o} is in no location, expected in {loc}"
+            why = actual.reasons.get(o, "")
+            return "state", f"{o} is in {where or 'no location'}" + (
+                f" ({why})" if why else ""
+            ) + f", symbolically in {loc}"
         extra = have - set(objs)
         if extra:
             o = sorted(extra)[0]
-            return "collision", f"{o} is in {loc}, expected elsewhere"
+            return "state", f"{o} is in {loc}, symbolically elsewhere"
     placed = {o for objs in expected.contents.values() for o in objs}
     for o in world.objects:
         if o not in placed and o not in expected.consumed and actual.held != o:
-            # Symbolically in the jaws: physically it slipped out on the way.
             where = actual.location_of(o)
-            return "drop", f"{o} fell out of the jaws" + (f" into {where}" if where else "")
-    for flag, entity in sorted(_judged(world, expected.flags) ^ _judged(world, flags)):
+            return "state", f"{o} is symbolically in the jaws, physically in {where or 'no location'}"
+    for flag, entity in sorted(_judged(world, expected.flags) ^ _judged(world, actual.flags)):
         want = (flag, entity) in expected.flags
-        return "slip", f"{entity} is {'not ' if want else ''}{flag} physically, expected {'' if want else 'not '}{flag}"
+        now, then = ("not " if want else ""), ("" if want else "not ")
+        return "state", f"{entity} is {now}{flag} physically, symbolically {then}{flag}"
     return None
 
 
@@ -126,9 +166,10 @@ def _judged(world: World, flags) -> set[tuple[str, str]]:
 class Episode:
     """One scene in physics, stepped one action at a time: :func:`run_plan` and the gym env use it.
 
-    Each :meth:`step` checks the action symbolically on the plan so far, runs it as a
-    primitive unless physics already diverged, and compares the physical state with the
-    symbolic one. :meth:`verdict` settles the world and judges it against the goal.
+    Each :meth:`step` attempts the action physically (unless physics already failed or
+    ``done()`` ended execution), settles the world, checks the action's own physical
+    effect, and, side by side, the symbolic verdict on the plan so far and whether the
+    two agree. :meth:`verdict` settles the world and judges it against the goal.
 
     Args:
         scene: the scene.
@@ -148,51 +189,87 @@ class Episode:
         self.actions: list[Action] = []
         self.steps: list[StepRecord] = []
         self.failure: tuple[str, str] | None = None  # the first physical failure (reason, detail)
-        self.divergence: int | None = None
-        self.symbolic_failed: int | None = None  # index of the first inapplicable action
+        self.failed_step: int | None = None
+        self.divergence: int | None = None  # the first step where the judges disagree
+        self.symbolic_failed: int | None = None  # index of the first symbolically inapplicable action
+        self.ended = False  # done() was executed
+
+    @property
+    def facts(self):
+        """The facts with no physical carrier, as the primitives recorded them."""
+        return self.ctrl.facts
+
+    def settle(self) -> float:
+        """Lets the world come to rest before a check (bounded by ``SETTLE_MAX_S``); returns the seconds."""
+        return self.ctrl.settle(SETTLE_MAX_S, quiet_s=SETTLE_QUIET_S)
 
     def step(self, action: Action) -> StepRecord | None:
-        """Runs one action; None when it is not run (symbolically inapplicable, or after a divergence)."""
+        """Runs one action; None when physics no longer runs (after a failure, or after ``done()``)."""
         i = len(self.actions)
         self.actions.append(action)
-        if self.symbolic_failed is None and self.executor.run(Plan(tuple(self.actions))).failed_step == i:
+        prefix = Plan(tuple(self.actions))
+        symbolic_ok = True
+        if self.symbolic_failed is None and self.executor.run(prefix).failed_step == i:
             self.symbolic_failed = i
-        if self.symbolic_failed is not None or self.failure is not None:
+        if self.symbolic_failed is not None:
+            symbolic_ok = False
+        if self.failure is not None or self.ended:
             return None
-        try:
-            _execute(self.ctrl, self.world, action)
-        except PrimitiveError as err:
-            self.failure = (err.reason, err.detail)
-        if self.failure is None:
-            expected = _expected(self.executor, Plan(tuple(self.actions)), i)
-            diff = _compare(self.world, expected, self.state(), self.ctrl.flags())
-            if diff is not None:
-                gave_way = "".join(f" ({loc} gave way under the load)" for loc in sorted(self.ctrl.buckled))
-                self.failure = (diff[0], diff[1] + gave_way)
-        record = StepRecord(i, str(action), self.failure is None, *(self.failure or (None, "")),
-                            sim_time_s=self.ctrl.sim_time)  # fmt: skip
-        self.steps.append(record)
-        if self.failure is not None:
+        failure = None
+        if action.verb == "done":
+            self.ended = True
+        else:
+            try:
+                target = _execute(self.ctrl, self.world, action)
+            except PrimitiveError as err:
+                failure = (err.reason, err.detail)
+                target = None
+            try:
+                self.settle()
+            except PrimitiveError as err:
+                failure = failure or (err.reason, err.detail)
+        state = self.state()
+        if failure is None and action.verb != "done":
+            failure = _effect(self.ctrl, self.world, action, target, state)
+        if failure is not None:
+            gave_way = "".join(f" ({loc} gave way under the load)" for loc in sorted(self.ctrl.buckled))
+            failure = (failure[0], failure[1] + gave_way)
+            self.failure, self.failed_step = failure, i
+        physical_ok = failure is None
+        disagreement = None
+        if physical_ok != symbolic_ok:
+            disagreement = failure or ("symbolic", "symbolically inapplicable, physically carried out")
+        elif physical_ok and symbolic_ok:
+            disagreement = _compare(self.world, self.executor.final_state(prefix), state)
+        agrees = disagreement is None
+        if not agrees and self.divergence is None:
             self.divergence = i
+        shown = failure or disagreement
+        record = StepRecord(i, str(action), agrees, *(shown or (None, "")), sim_time_s=self.ctrl.sim_time,
+                            physical_ok=physical_ok, symbolic_ok=symbolic_ok)  # fmt: skip
+        self.steps.append(record)
         return record
 
     def state(self) -> PhysicalState:
         """The physical state now, in symbolic terms."""
-        return read_state(self.world, self.physics, self.ctrl.liquids)
+        return read_state(self.world, self.physics, self.ctrl.facts)
 
-    def unmet(self) -> list[str]:
-        """The goal facts that do not hold physically now."""
-        final = self.state()
+    def unmet(self, final: PhysicalState | None = None) -> list[str]:
+        """The goal facts that do not hold physically now, each with the judge's reason."""
+        final = final or self.state()
         out = []
         for o in self.scene.objects:
             goal = self.scene.goal.location_of(o)
             now = final.location_of(o)
             if goal != now:
-                out.append(f"{o} in {now or 'no location'}, goal {goal or 'gone'}")
-        now = self.ctrl.flags()
+                why = final.reasons.get(o)
+                out.append(f"{o} in {now or 'no location'}" + (f" ({why})" if why and now != goal else "") +
+                           f", goal {goal or 'gone'}")  # fmt: skip
         for (flag, entity), value in self.scene.goal.flags.items():
-            target = _resolve(self.ctrl, self.world, entity) if entity not in self.world.places else entity
-            if (flag, target) in _judged(self.world, now | {(flag, target)}) and ((flag, target) in now) != value:
+            target = _resolve(self.ctrl, self.world, entity, final) if entity not in self.world.places else entity
+            if (flag, target) in _judged(self.world, final.flags | {(flag, target)}) and (
+                (flag, target) in final.flags
+            ) != value:
                 out.append(f"{entity} {'not ' if value else ''}{flag}, goal {'' if value else 'not '}{flag}")
         return out
 
@@ -207,9 +284,11 @@ class Episode:
         failure = self.failure
         try:
             self.ctrl.wait(FINAL_SETTLE_S)
+            self.settle()
         except PrimitiveError as err:
             failure = failure or (err.reason, err.detail)
-        unmet = self.unmet()
+        final = self.state()
+        unmet = self.unmet(final)
         success = not unmet and failure is None
         if failure is None and unmet:
             failure = ("goal", "; ".join(unmet))
@@ -225,8 +304,13 @@ class Episode:
                 sim_time_s=self.ctrl.sim_time,
                 wall_time_s=time.perf_counter() - self._start,
                 steps=tuple(self.steps),
-                final_contents=dict(self.state().contents),
+                final_contents=dict(final.contents),
                 final_qpos=tuple(float(q) for q in self.physics.data.qpos),
+                failed_step=self.failed_step,
+                final={
+                    o: {"location": final.location_of(o), "reason": final.reasons.get(o, "")}
+                    for o in self.world.objects
+                },  # fmt: skip
             ),
         )
 
@@ -236,8 +320,8 @@ def run_plan(
 ) -> RunResult:
     """Runs ``plan`` on ``scene`` symbolically and in physics, and judges both.
 
-    Physics runs up to the first symbolically inapplicable action, and stops at the first
-    divergence.
+    Physics attempts every action, whatever the symbolic check says, up to its first
+    physical failure or ``done()``.
 
     Args:
         scene: the scene.
@@ -252,7 +336,7 @@ def run_plan(
     episode = Episode(scene, seed=seed, world=world, observer=observer)
     for action in plan.actions:
         episode.step(action)
-        if episode.failure is not None or episode.symbolic_failed is not None:
+        if episode.failure is not None or episode.ended:
             break
     return episode.verdict(plan)
 
@@ -260,33 +344,74 @@ def run_plan(
 _SWITCH = {"on": ("on", True), "off": ("on", False), "open": ("open", True), "close": ("open", False)}
 
 
-def _execute(ctrl: Controller, world: World, action) -> None:
+def _execute(ctrl: Controller, world: World, action) -> str | None:
+    """Runs one action's primitive; returns the id it acted on (None for go, wait and set)."""
     verb, arg = action.verb, action.arg
     if verb == "go":
         ctrl.go(arg)
-    elif verb == "pick":
-        ctrl.pick(_resolve(ctrl, world, arg))
+        return None
+    if verb == "pick":
+        target = _resolve(ctrl, world, arg)
+        ctrl.pick(target)
     elif verb == "put":
-        ctrl.put(ctrl.holding if ctrl.holding is not None and label_of(ctrl.holding) == arg else arg)
+        target = ctrl.holding  # put checks that what is held is what is named
+        ctrl.put(arg)
     elif verb in _SWITCH:
-        ctrl.operate(_resolve(ctrl, world, arg), *_SWITCH[verb])
+        target = _resolve(ctrl, world, arg)
+        ctrl.operate(target, *_SWITCH[verb])
     elif verb == "wipe":
-        ctrl.wipe(_resolve(ctrl, world, arg))
+        target = _resolve(ctrl, world, arg)
+        ctrl.wipe(target)
     elif verb == "pour":
-        ctrl.pour(_resolve(ctrl, world, arg))
+        target = _resolve(ctrl, world, arg)
+        ctrl.pour(target)
     elif verb == "set":
-        ctrl.operate(ctrl.at, "on", True)
-        ctrl.timers.add(ctrl.at)
+        ctrl.set_timer()  # the heater here, on: its timer switches it off after the next wait
+        return ctrl.at
     elif verb == "wait":
         ctrl.heat(WAIT_S)
-    elif verb != "done":
-        raise PrimitiveError("unreachable", f"{verb} has no physical primitive")
+        return None
+    else:
+        raise PrimitiveError("precondition", f"{verb} has no physical primitive")
+    return target
 
 
-def _resolve(ctrl: Controller, world: World, name: str) -> str:
+def _effect(ctrl: Controller, world: World, action, target: str | None, state: PhysicalState):
+    """Whether an action had its own physical effect, read by the judge after settling.
+
+    Returns (reason, detail) for a step that failed physically, or None.
+    """
+    verb = action.verb
+    if verb == "pick" and target in world.objects and state.held != target:
+        return "slip", f"{target} is not between both pads after the pick ({state.reasons.get(target, '')})"
+    if verb == "put" and target in world.objects:
+        where = state.location_of(target)
+        if where == ctrl.at:
+            return None
+        why = state.reasons.get(target, "")
+        if where is not None:
+            return "misplaced", f"{target} is in {where}, put at {ctrl.at}"
+        kind = "toppled" if why.startswith("toppled") else "drop" if target in state.moving else "misplaced"
+        return kind, f"{target} is in no location after the put at {ctrl.at}: {why}"
+    if verb in _SWITCH or verb == "set":
+        flag, value = _SWITCH.get(verb, ("on", True))
+        control = world.control(flag, target) if target is not None else None
+        if control is not None and control_value(ctrl.physics, control) != value:
+            now = ("on" if flag == "on" else "open") if not value else ("off" if flag == "on" else "closed")
+            return "stuck", f"{target}'s {control.kind} does not read {now} after {action}"
+    if verb == "pour" and target is not None and target not in ctrl.facts.filled:
+        return "missed", f"nothing was poured into {target}"
+    if verb == "wipe" and target is not None and ctrl.facts.liquids.get(target) is not None:
+        return "missed", f"{target} is still in {ctrl.facts.liquids[target]} after the wipe"
+    return None
+
+
+def _resolve(ctrl: Controller, world: World, name: str, state: PhysicalState | None = None) -> str:
     """The object id a written name means here: the instance in the robot's place."""
     if name in world.places:
         return name
     ids = [o for o in world.objects if label_of(o) == name]
-    state = read_state(world, ctrl.physics, ctrl.liquids)
-    return next((o for o in ids if state.location_of(o) == ctrl.at), ids[0] if ids else name)
+    if len(ids) <= 1:
+        return ids[0] if ids else name
+    state = state or read_state(world, ctrl.physics, ctrl.facts)
+    return next((o for o in ids if state.location_of(o) == ctrl.at), ids[0])

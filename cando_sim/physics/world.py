@@ -19,7 +19,6 @@ import warnings
 
 import numpy as np
 import trimesh
-from cando_sim.physics.mj import mjcf
 
 from cando_sim.physics import catalog as cat
 from cando_sim.physics.controls import Control, add_drawer, add_knob, set_control
@@ -32,6 +31,7 @@ from cando_sim.physics.layout import (
     pack_row,
     ring_layout,
 )
+from cando_sim.physics.mj import mjcf
 from cando_sim.physics.robot import Robot
 from cando_sim.scene import Scene, label_of
 
@@ -83,6 +83,11 @@ MAGNETIC_MATERIALS = frozenset({"steel", "iron", "cast iron"})
 STAND_HEIGHT = 0.55
 #: Thickness of a prop's base plate, the surface its contents rest on, metres.
 PROP_BASE_THICKNESS = 0.008
+#: Half thickness of a prop's walls, metres.
+PROP_WALL = 0.006
+#: Walls at least this high above a floor make a place a container: what is in it is inside
+#: them. Lower lips (a dinner plate's) leave an open surface, metres.
+WALLED_RIM = 0.03
 #: A surface thinner than this is a floor area (a rug, the ground), metres.
 PATCH_HEIGHT = 0.05
 #: Rolling and torsional friction floors for round objects (metres): without them balls never stop.
@@ -133,6 +138,11 @@ class Place:
     release_z: float | None = None  # where a put lets go, if not at the region's support height (a round bar)
     magnet: tuple | None = None  # (bar geom, length) of a magnetic strip
     start_inset: float = 0.0  # contents start this far inside the region (off a bin's walls), metres
+    # What the judge reads (see cando_sim.physics.judge): the rule this place is judged by,
+    # and its whole support face (a surface's top, a container's inner wall footprint);
+    # ``region`` stays the strip the arm works in.
+    rule: str = "surface"  # "surface", "container" or "hanging"
+    face: Region | None = None
 
 
 @dataclasses.dataclass
@@ -594,7 +604,8 @@ def _build_fixture(frame, loc: str, spec, kind: str, placement: Placement, fp: F
         top = 0.008
         strip = depth - 0.05
         region = _region_from_local(placement, (depth / 2 - strip / 2, 0, top), (strip / 2, width / 2 - 0.05, 2.0))
-        return Place(loc, kind, region, placement, support_geoms=[g])
+        face = _region_from_local(placement, (0, 0, top), (depth / 2, width / 2, 2.0))
+        return Place(loc, kind, region, placement, support_geoms=[g], face=face)
     if kind == "user":
         # A person standing behind a small hand-over table; things "given" rest on it.
         frame.add("geom", name=f"{frame.name}_torso", type="capsule", size=(0.17, 0.45), pos=(-depth / 2 + 0.2, 0, 0.9),
@@ -606,7 +617,8 @@ def _build_fixture(frame, loc: str, spec, kind: str, placement: Placement, fp: F
                       size=(h, width / 2, HANDOVER_HEIGHT / 2), pos=(depth / 2 - h, 0, HANDOVER_HEIGHT / 2),
                       rgba=(0.80, 0.82, 0.86, 1))  # fmt: skip
         region = _region_from_local(placement, (depth / 2 - h, 0, HANDOVER_HEIGHT), (h - 0.04, width / 2 - 0.04, 0.5))
-        return Place(loc, kind, region, placement, support_geoms=[g])
+        face = _region_from_local(placement, (depth / 2 - h, 0, HANDOVER_HEIGHT), (h, width / 2, 0.5))
+        return Place(loc, kind, region, placement, support_geoms=[g], face=face)
     height = float(_half(spec)[2] * 2)
     if kind == "container":
         # An open-topped bin: a floor and four low walls, contents rest inside on its floor.
@@ -628,8 +640,9 @@ def _build_fixture(frame, loc: str, spec, kind: str, placement: Placement, fp: F
         inset = wall + BIN_INSET
         region = _region_from_local(placement, (0, 0, top), (depth / 2 - inset, width / 2 - inset, 0.5))
         # Contents start where the open jaws fit beside them.
+        face = _region_from_local(placement, (0, 0, top), (depth / 2 - wall, width / 2 - wall, rim - 0.01))
         return Place(loc, kind, region, placement, support_geoms=[g], rim_z=floor_z + rim,
-                     start_inset=JAW_CLEARANCE - BIN_INSET)  # fmt: skip
+                     start_inset=JAW_CLEARANCE - BIN_INSET, rule="container", face=face)  # fmt: skip
     # Surfaces and appliances: a solid block whose top holds the contents (a sofa's or a
     # chair's at its seat height).
     height = min(float(spec.attributes.get("support_height_m", height)), 1.1)
@@ -640,6 +653,7 @@ def _build_fixture(frame, loc: str, spec, kind: str, placement: Placement, fp: F
                   pos=(0, 0, height / 2), rgba=rgba)  # fmt: skip
     reach = min(REACH_DEPTH, depth)
     top, ceiling = height, None
+    face_z = height  # the support face's height at its centre
     if attrs.get("tilt_deg"):
         # A tilted board on the block, rising away from the robot: round things roll off it.
         tilt = math.radians(float(attrs["tilt_deg"]))
@@ -648,18 +662,17 @@ def _build_fixture(frame, loc: str, spec, kind: str, placement: Placement, fp: F
                       friction=tuple(spec.material.friction))  # fmt: skip
         # The support height where the region's middle lies on the board.
         top = height + (depth / 2 - (depth / 2 - reach / 2)) * math.tan(tilt) + 0.01 / math.cos(tilt)
+        face_z = height + depth / 2 * math.tan(tilt) + 0.01 / math.cos(tilt)
     if attrs.get("clearance_m"):
         # A shelf under a counter: the counter top is a ceiling CLEARANCE above the shelf.
         clearance = float(attrs["clearance_m"])
         frame.add("geom", name=f"{frame.name}_over", type="box", size=(depth / 2, width / 2, CEILING_SLAB / 2),
                   pos=(0, 0, height + clearance + CEILING_SLAB / 2), rgba=rgba)  # fmt: skip
         ceiling = height + clearance
-    region = _region_from_local(
-        placement,
-        (depth / 2 - reach / 2, 0, top),
-        (reach / 2 - 0.02, width / 2 - 0.03, 0.6 if ceiling is None else ceiling - top),  # fmt: skip
-    )
-    return Place(loc, kind, region, placement, support_geoms=[g], ceiling_z=ceiling)
+    room = 0.6 if ceiling is None else ceiling - top
+    region = _region_from_local(placement, (depth / 2 - reach / 2, 0, top), (reach / 2 - 0.02, width / 2 - 0.03, room))
+    face = _region_from_local(placement, (0, 0, face_z), (depth / 2, width / 2, room))
+    return Place(loc, kind, region, placement, support_geoms=[g], ceiling_z=ceiling, face=face)
 
 
 def _build_magnetic_strip(frame, loc: str, spec, kind: str, placement: Placement, fp: Footprint) -> Place:
@@ -680,8 +693,10 @@ def _build_magnetic_strip(frame, loc: str, spec, kind: str, placement: Placement
     face = bar_x + STRIP_HALF[0]
     # Things hang against the face, their centres within a few centimetres of it.
     region = _region_from_local(placement, (face + 0.02, 0, mount - 0.15), (0.03, length / 2, 0.25))
+    # Its face is reported at the bar's bottom, where things hang from.
+    face = dataclasses.replace(region, center=(*region.center[:2], mount - STRIP_HALF[2]))
     return Place(loc, kind, region, placement, support_geoms=[bar], release_z=mount - STRIP_HALF[2],
-                 magnet=(bar, length))  # fmt: skip
+                 magnet=(bar, length), rule="hanging", face=face)  # fmt: skip
 
 
 def magnet_forces(world, physics) -> None:
@@ -735,7 +750,10 @@ def _build_cavity(frame, loc: str, spec, kind: str, placement: Placement, fp: Fo
     geoms = [frame.add("geom", name=f"{frame.name}_shell{k}", type="box", size=(sx, sy, sz), pos=(x, y, z), rgba=rgba)
              for k, (x, y, sx, sy, sz, z) in enumerate(parts)]  # fmt: skip
     region = _region_from_local(placement, (front - cx / 2, 0, floor), (cx / 2 - 0.01, cy / 2 - 0.01, cz))
-    return Place(loc, kind, region, placement, support_geoms=[geoms[0]], ceiling_z=floor + cz)
+    # A cavity is a container whose walls reach its roof: what is in it is under the roof.
+    face = _region_from_local(placement, (front - cx / 2, 0, floor), (cx / 2, cy / 2, cz))
+    return Place(loc, kind, region, placement, support_geoms=[geoms[0]], ceiling_z=floor + cz, rim_z=floor + cz,
+                 rule="container", face=face)  # fmt: skip
 
 
 def _build_prop(root, loc: str, spec, placement: Placement, fp: Footprint, stand_height: float) -> Place:
@@ -755,7 +773,7 @@ def _build_prop(root, loc: str, spec, placement: Placement, fp: Footprint, stand
     rim_h = min(max(0.0, 2 * half[2] - base_t), PROP_MAX_RIM)
     if rim_h > 0.01 and spec.shape == "box":
         # A box, tray or crate: four straight walls.
-        t = 0.006
+        t = PROP_WALL
         for k, (px, py, sx, sy) in enumerate(
             (
                 (half[0] - t, 0, t, half[1]),
@@ -773,16 +791,22 @@ def _build_prop(root, loc: str, spec, placement: Placement, fp: Footprint, stand
         for k in range(n):
             a = 2 * math.pi * k / n
             body.add("geom", name=f"{body.name}_rim{k}", type="box",
-                     size=(0.006, r * math.sin(math.pi / n) + 0.004, rim_h / 2),
+                     size=(PROP_WALL, r * math.sin(math.pi / n) + 0.004, rim_h / 2),
                      pos=(r * math.cos(a), r * math.sin(a), base_t + rim_h / 2), euler=(0, 0, a), rgba=rgba,
                      mass=0.03)  # fmt: skip
     shrink = PROP_REGION_SHRINK
     region = Region(center=(x, y, stand_height + base_t), half=(half[0] * shrink, half[1] * shrink,
                     max(0.3, 2 * half[2])), yaw=placement.yaw)  # fmt: skip
+    # The judge's face is the inside of the walls (the whole base of a plate); it moves with the prop.
+    wall = 2 * PROP_WALL if spec.shape == "box" else PROP_WALL
+    walled = rim_h >= WALLED_RIM
+    inner = (half[0] - wall, half[1] - wall) if rim_h > 0.01 else (half[0], half[1])
+    face = Region(center=region.center, half=(*inner, max(0.3, 2 * half[2])), yaw=placement.yaw)
     # For a prop, rim_z is relative to its body origin: the prop moves.
     load = spec.attributes.get("max_load_kg")
     return Place(loc, "prop", region, placement, body=body, support_geoms=[base], rim_z=base_t + max(rim_h, 0.0),
-                 round=spec.shape != "box", max_load_kg=None if load is None else float(load))  # fmt: skip
+                 round=spec.shape != "box", max_load_kg=None if load is None else float(load),
+                 rule="container" if walled else "surface", face=face)  # fmt: skip
 
 
 def _build_shelves(
@@ -835,10 +859,13 @@ def _build_shelves(
         region = _region_from_local(placement, (depth / 2 - 2 * wall - reach / 2, cy, z),
                                     (reach / 2, half_w, spacing - 0.03))  # fmt: skip
         ceiling = z - 0.01 + spacing - 0.01 if lvl > 1 else height - 2 * wall
+        face = _region_from_local(placement, (0, cy, z), (depth / 2 - wall, half_w, spacing - 0.03))
         out[loc] = Place(loc, "shelf", region, placement, support_geoms=[boards[lvl]], parent=parent,
-                         ceiling_z=ceiling)  # fmt: skip
+                         ceiling_z=ceiling, face=face)  # fmt: skip
     if parent not in out:
         # The fixture itself, as a location, holds what stands on its bottom shelf.
         bottom = out[locs[0]].region
-        out[parent] = Place(parent, "container", bottom, placement, support_geoms=[boards[levels]])
+        out[parent] = Place(parent, "container", bottom, placement, support_geoms=[boards[levels]],
+                            face=_region_from_local(placement, (0, 0, SHELF_BOTTOM + 0.01),
+                                                    (depth / 2 - wall, inner - 0.01, spacing - 0.03)))  # fmt: skip
     return out

@@ -1,0 +1,289 @@
+"""The servo layer: ramped joint motions, stepping, settling, and what a stalled motion ran into.
+
+Targets are ramped within speed and acceleration limits (a step target slams the fingers
+through small objects and shakes a load loose), and every motion waits for the joints to
+converge or fails with a reason: a *collision* when the robot, or what it carries, presses
+against something, else a *timeout*. Every chunk of steps is checked for *instability*
+and for flimsy supports giving way under their load.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from cando_sim.physics.errors import PrimitiveError
+from cando_sim.physics.judge import AT_REST_SPEED, AT_REST_SPIN
+from cando_sim.physics.mj import PhysicsError
+from cando_sim.physics.regions import region_of
+from cando_sim.physics.robot import ROBOT_CONTYPE, Robot, RobotPose
+from cando_sim.scene import label_of
+
+__all__ = ["Servo", "DESCENT_SHORTFALL", "FLAT_HEIGHT"]
+
+#: Speed limits of the ramped targets: metres (or radians) per second.
+SPEED = {"x": 0.8, "y": 0.8, "yaw": 2.0, "lift": 0.5, "arm": 0.5, "wrist": 2.5, "pitch": 1.5, "grip": 0.1}
+#: Acceleration limits of the ramped targets: metres (or radians) per second squared.
+ACCEL = {"x": 1.5, "y": 1.5, "yaw": 3.0, "lift": 1.5, "arm": 1.5, "wrist": 6.0, "pitch": 4.0, "grip": 1.0}
+#: Things thinner than this are pinched by millimetres (see the pick), so carried gently, metres.
+FLAT_HEIGHT = 0.015
+#: Acceleration scale for carrying things thinner than FLAT_HEIGHT.
+FLAT_CARRY_SCALE = 0.2
+#: Things up to this mass are carried at full acceleration; heavier ones proportionally gentler, kilograms.
+CARRY_LIGHT_KG = 0.6
+#: A joint has arrived when within this of its target (metres or radians).
+ARRIVED = {"x": 0.008, "y": 0.008, "yaw": 0.005, "lift": 0.01, "arm": 0.01, "wrist": 0.03, "pitch": 0.05, "grip": 0.004}
+#: Extra time allowed for a motion to converge after its ramp ends, seconds.
+SETTLE_TIMEOUT_S = 2.0
+#: Physics steps between control updates and checks (20 ms at the 2 ms timestep): smooth
+#: enough for the ramps, and the Python around each chunk stays cheap.
+STEP_CHUNK = 10
+#: A descent that ends more than this above its target hit something, metres.
+DESCENT_SHORTFALL = 0.03
+#: A put whose hand stops on the target's own walls lets go from at most this high, metres.
+DROP_INTO_MAX = 0.12
+#: A flimsy support gives way under this many times its rated load.
+BUCKLE_MARGIN = 1.2
+
+
+class Servo:
+    """Moves one world's robot by ramping its actuator targets, and steps the physics.
+
+    Attributes:
+        world: the compiled world.
+        physics: its physics instance.
+        robot: the world's robot.
+        observer: called as ``observer(physics, sim_time)`` after every chunk of steps.
+        holding: the object id or portable location in the jaws (set by pick and put):
+            carried gently, and blamed first when a motion stalls.
+        buckled: flimsy supports that gave way.
+        sim_time: simulated seconds stepped so far.
+    """
+
+    def __init__(self, world, physics, observer=None):
+        self.world = world
+        self.physics = physics
+        self.robot: Robot = world.robot
+        self.observer = observer
+        self.holding: str | None = None
+        self.buckled: set[str] = set()
+        self.sim_time = 0.0
+        self._owner_cache: dict[int, str] | None = None
+        # Joint and actuator indices, looked up once: the control loop reads them every chunk.
+        self._qadr = {k: int(physics.bind(j).qposadr) for k, j in self.robot.joints().items()}
+        self._act = {k: int(physics.bind(a).element_id) for k, a in self.robot.actuators.items()}
+        self._flimsy = [p for p in world.places.values() if p.max_load_kg is not None]
+        self._magnets = any(p.magnet is not None for p in world.places.values())
+        self._object_bodies = {physics.bind(b).element_id for b in world.objects.values()}
+        # What settle() waits for: every body that moves freely (objects and props, not fixtures).
+        bodies = [*world.objects.values(), *(p.body for p in world.places.values() if p.body is not None)]
+        ids = (physics.bind(b).element_id for b in bodies)
+        self._free_bodies = [i for i in ids if physics.model.body_jntnum[i] > 0]
+
+    # -- stepping ----------------------------------------------------------------------
+    def step(self, n: int) -> None:
+        """Steps ``n`` physics steps with the world's fields, then checks for faults and buckling."""
+        if self._magnets:
+            self.world.apply_fields(self.physics)
+        try:
+            self.physics.step(n)
+        except PhysicsError as err:  # dm_control raises on MuJoCo's instability warnings
+            raise PrimitiveError("instability", str(err)) from None
+        self.sim_time += n * self.physics.model.opt.timestep
+        self._check()
+        if self._flimsy:
+            self._buckle()
+        if self.observer is not None:
+            self.observer(self.physics, self.sim_time)
+
+    def wait(self, seconds: float) -> None:
+        """Lets ``seconds`` of simulated time run, the robot holding its targets."""
+        self.step(max(1, round(seconds / self.physics.model.opt.timestep)))
+
+    def settle(self, max_s: float, *, quiet_s: float) -> float:
+        """Steps, the robot holding its pose, until every free body has been at rest for ``quiet_s``.
+
+        At rest is below AT_REST_SPEED and AT_REST_SPIN, as the judge reads it; it is
+        sampled every STEP_CHUNK steps. Gives up after ``max_s``.
+
+        Returns:
+            The simulated seconds spent (0 when everything is already at rest and
+            ``quiet_s`` is 0).
+        """
+        dt = self.physics.model.opt.timestep
+        need, limit = round(quiet_s / dt), round(max_s / dt)
+        quiet = 0 if self._at_rest() else None  # steps at rest so far, None while something moves
+        spent = 0
+        while (quiet is None or quiet < need) and spent < limit:
+            n = min(STEP_CHUNK, limit - spent)
+            self.step(n)
+            spent += n
+            quiet = (0 if quiet is None else quiet + n) if self._at_rest() else None
+        return spent * dt
+
+    def _at_rest(self) -> bool:
+        cvel = self.physics.data.cvel  # (angular, linear) of each body, world frame
+        return all(
+            np.linalg.norm(cvel[b][3:]) <= AT_REST_SPEED and np.linalg.norm(cvel[b][:3]) <= AT_REST_SPIN
+            for b in self._free_bodies
+        )
+
+    def _check(self) -> None:
+        d = self.physics.data
+        if not np.all(np.isfinite(d.qpos)) or np.any(d.warning.number):
+            raise PrimitiveError("instability", "NaN state or MuJoCo warning")
+
+    def _buckle(self) -> None:
+        """A flimsy support (a paper tray) gives way under more than its rated load.
+
+        The load is the mass of the objects resting on its base (not the impact of a drop):
+        past the limit the base stops supporting anything, and what it held falls through.
+        """
+        m, d = self.physics.model, self.physics.data
+        for place in self._flimsy:
+            if place.name in self.buckled:
+                continue
+            base = {self.physics.bind(g).element_id for g in place.support_geoms}
+            on_it = {
+                int(m.geom_bodyid[b])
+                for c in d.contact[: d.ncon]
+                for a, b in ((c.geom1, c.geom2), (c.geom2, c.geom1))
+                if a in base and int(m.geom_bodyid[b]) in self._object_bodies
+            }
+            if sum(float(m.body_mass[b]) for b in on_it) > place.max_load_kg * BUCKLE_MARGIN:
+                for g in base:
+                    m.geom_contype[g] = m.geom_conaffinity[g] = 0
+                self.buckled.add(place.name)
+
+    # -- motions -----------------------------------------------------------------------
+    def pose(self) -> RobotPose:
+        """The robot's joint positions now (as Robot.pose, from cached indices)."""
+        q = self.physics.data.qpos
+        return RobotPose(**{k: float(q[a]) for k, a in self._qadr.items()})
+
+    def move(self, *, blocked_ok: tuple[str, ...] = (), **targets: float) -> None:
+        """Ramps the named joint targets to their values, then waits until they arrive.
+
+        Joints in ``blocked_ok`` may stop short (a descent that ends on contact).
+
+        Raises:
+            PrimitiveError: ``collision`` when a joint other than the grip stalls against
+                something, ``timeout`` when it stalls otherwise.
+        """
+        ctrl = self.physics.data.ctrl
+        start = {k: float(ctrl[self._act[k]]) for k in targets}
+        # A smooth (cosine) ramp, within SPEED and ACCEL: it starts and stops without a jerk
+        # that would shake a grasped object loose.
+        gentle = self._carry_scale()
+        duration = max((self._ramp_time(k, abs(v - start[k]), gentle) for k, v in targets.items()), default=0.0)
+        dt = self.physics.model.opt.timestep
+        steps = max(1, int(duration / dt))
+        chunk = STEP_CHUNK
+        for i in range(0, steps, chunk):
+            f = 0.5 - 0.5 * math.cos(math.pi * min(1.0, (i + chunk) / steps))
+            for k, v in targets.items():
+                ctrl[self._act[k]] = start[k] + f * (v - start[k])
+            self.step(chunk)
+        waited = 0.0
+        while waited < SETTLE_TIMEOUT_S:
+            pose = self.pose()
+            if all(abs(getattr(pose, k) - v) <= ARRIVED[k] for k, v in targets.items() if k not in blocked_ok):
+                return
+            self.step(chunk)
+            waited += chunk * dt
+        if any(k != "grip" for k in targets):
+            late = {
+                k: round(float(getattr(pose, k) - v), 3)
+                for k, v in targets.items()
+                if abs(getattr(pose, k) - v) > ARRIVED[k]
+            }
+            hit = self.blocker()
+            if hit is not None:
+                raise PrimitiveError("collision", f"{hit[0]} ran into {hit[1]}; joints short of their targets: {late}")
+            raise PrimitiveError("timeout", f"joints did not reach their targets: {late}")
+
+    @staticmethod
+    def _ramp_time(joint: str, distance: float, gentle: float) -> float:
+        """Duration of a cosine ramp over ``distance`` within the joint's speed and acceleration."""
+        # A cosine ramp of duration T over d peaks at speed (pi/2) d/T and acceleration (pi^2/2) d/T^2.
+        by_speed = math.pi / 2 * distance / SPEED[joint]
+        by_accel = math.pi * math.sqrt(distance / (2 * ACCEL[joint] * gentle))
+        return max(by_speed, by_accel)
+
+    def _carry_scale(self) -> float:
+        """Acceleration scale while carrying: heavy things are moved gently (1 when light or empty)."""
+        if self.holding is None or self.holding not in self.world.objects:
+            return 1.0
+        mass = float(self.physics.bind(self.world.objects[self.holding]).mass)
+        scale = min(1.0, CARRY_LIGHT_KG / mass)
+        if self.world.object_specs[self.holding].extents[2] < FLAT_HEIGHT:
+            scale = min(scale, FLAT_CARRY_SCALE)  # a thin thing is pinched by millimetres: gently
+        return scale
+
+    def descend(self, lift_at: float, into: str | None = None) -> None:
+        """Lowers the hand to ``lift_at``; stopping on contact a little short is fine.
+
+        With ``into`` (a put), a hand that stops on the walls of that very place or on what
+        already rests in it, up to DROP_INTO_MAX above its target, lets go there: the thing
+        drops the rest of the way, and the verdict still reads where it comes to rest.
+
+        Raises:
+            PrimitiveError: ``collision`` when the hand stops higher than that.
+        """
+        self.move(lift=lift_at, blocked_ok=("lift",))
+        short = self.pose().lift - lift_at
+        if short <= DESCENT_SHORTFALL:
+            return
+        hit = self.blocker()
+        if into is not None and hit is not None and short <= DROP_INTO_MAX:
+            place = self.world.places[into]
+            region = region_of(self.world, self.physics, into)
+            resting = {
+                label_of(o)
+                for o, body in self.world.objects.items()
+                if o != self.holding and region.contains(np.array(self.physics.bind(body).xpos), margin=0.05)
+            }
+            if hit[1] in (into, place.parent) or hit[1] in resting:
+                return
+        where = "" if hit is None else f": {hit[0]} ran into {hit[1]}"
+        raise PrimitiveError("collision", f"the hand stopped {short:.2f} m above its target{where}")
+
+    # -- what the robot touches ----------------------------------------------------------
+    def blocker(self) -> tuple[str, str] | None:
+        """(the hand or the carried thing, what it presses against), the carried thing's first."""
+        m, d = self.physics.model, self.physics.data
+        held = self.world.objects.get(self.holding) if self.holding is not None else None
+        if held is None and self.holding in self.world.places:
+            held = self.world.places[self.holding].body
+        held_id = self.physics.bind(held).element_id if held is not None else None
+        owners = self._owners()
+        found = []
+        for c in d.contact[: d.ncon]:
+            for a, b in ((c.geom1, c.geom2), (c.geom2, c.geom1)):
+                carried = held_id is not None and m.geom_bodyid[a] == held_id
+                if m.geom_contype[a] != ROBOT_CONTYPE and not carried:
+                    continue
+                other = owners.get(int(m.geom_bodyid[b]))
+                if m.geom_contype[b] != ROBOT_CONTYPE and other not in (None, label_of(self.holding or "")):
+                    # What the carried thing hits tells more than what the hand touches.
+                    found.append(
+                        (not carried, f"the carried {label_of(self.holding)}" if carried else "the hand", other)
+                    )
+        if not found:
+            return None
+        _, mover, other = min(found)
+        return mover, other
+
+    def _owners(self) -> dict[int, str]:
+        """Body id -> the object or place it belongs to."""
+        if self._owner_cache is None:
+            out = {self.physics.bind(b).element_id: label_of(o) for o, b in self.world.objects.items()}
+            for name, place in self.world.places.items():
+                for g in place.support_geoms:
+                    out.setdefault(int(self.physics.model.geom_bodyid[self.physics.bind(g).element_id]),
+                                   place.parent or name)  # fmt: skip
+                if place.body is not None:
+                    out[self.physics.bind(place.body).element_id] = name
+            self._owner_cache = out
+        return self._owner_cache

@@ -1,0 +1,315 @@
+"""Geometry of where the robot works: reach, work poses, and lift targets over rims and under shelves.
+
+Every query reads the poses now (the bodies' and the robot's joints), never the symbolic
+state. The verbs build their motions from these; the constants shared by several verbs
+(how wide the jaws open past a thing, how high the hand passes over a rim) live here.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from cando_sim.physics.errors import PrimitiveError
+from cando_sim.physics.facts import WorldFacts
+from cando_sim.physics.layout import Region
+from cando_sim.physics.motion import DESCENT_SHORTFALL, Servo
+from cando_sim.physics.regions import REACH_BELOW, REACH_MARGIN, region_of
+from cando_sim.physics.robot import (
+    ARM_OFFSET,
+    ARM_RANGE,
+    BASE_HEIGHT,
+    FINGER_LENGTH,
+    LIFT_RANGE,
+    MAST_HALF,
+    MAST_X,
+)
+from cando_sim.physics.world import PROP_REGION_SHRINK
+
+__all__ = [
+    "Workspace",
+    "ARM_HALF",
+    "FINGER_THICKNESS",
+    "HOVER",
+    "JAW_MARGIN",
+    "RIM_CLEARANCE",
+    "TRAVEL_LIFT",
+    "WRIST_LIMIT",
+]
+
+#: Height of the arm while driving, metres above the floor.
+TRAVEL_LIFT = 1.0
+#: Horizontal distance from base centre to the object when working on it, metres.
+WORK_STANDOFF = 0.55
+#: The base goes at most this far past a place's approach pose towards it, metres: the
+#: mast behind it then stays clear of the place's front edge (APPROACH_CLEARANCE ahead).
+MAX_BASE_AHEAD = 0.22
+#: Half thickness of the arm beam, metres: it runs level with the wrist.
+ARM_HALF = 0.02
+#: Turns of the approach tried to keep the arm off taller neighbours, radians (best first).
+SWINGS = (0.0, 0.25, -0.25, 0.5, -0.5)
+#: Clearance between the arm's line and a neighbour that is enough, metres.
+SWING_ENOUGH = 0.06
+#: Clearance above an object before descending onto it, metres.
+HOVER = 0.04
+#: The jaws open this much wider than the object on each side, metres.
+JAW_MARGIN = 0.02
+#: A finger's outer face lies this far beyond its pad, metres.
+FINGER_THICKNESS = 0.015
+#: Height of the hand above the wrist (palm and carriage), metres.
+HAND_HEIGHT = 0.06
+#: The fingertips pass this far above a bin's walls, metres.
+RIM_CLEARANCE = 0.03
+#: The wrist turns at most this far either way, radians (inside its joint range).
+WRIST_LIMIT = 2.9
+#: The fingertips stay this far above the floor while the hand reaches in low, metres.
+FLOOR_CLEARANCE = 0.01
+#: The hand stays this far under the shelf above, metres.
+CEILING_CLEARANCE = 0.015
+#: What the jaws carry keeps this far from the mast, metres.
+MAST_CLEARANCE = 0.03
+
+
+class Workspace:
+    """Where the robot works, and the geometric queries the verbs build their motions from.
+
+    Attributes:
+        world: the compiled world.
+        physics: its physics instance.
+        servo: the motion layer, for the joint positions and what the jaws hold.
+        facts: the recorded facts, for where the liquids' levels are.
+        at: the place the robot works at (set by go), or None before the first go.
+    """
+
+    def __init__(self, world, physics, servo: Servo, facts: WorldFacts):
+        self.world = world
+        self.physics = physics
+        self.servo = servo
+        self.facts = facts
+        self.at: str | None = None
+
+    # -- bodies and reach ----------------------------------------------------------------
+    def body_pose(self, body) -> tuple[np.ndarray, float]:
+        """A body's position (metres, world frame) and heading (radians)."""
+        b = self.physics.bind(body)
+        mat = np.array(b.xmat).reshape(3, 3)
+        return np.array(b.xpos), float(math.atan2(mat[1, 0], mat[0, 0]))
+
+    def thing(self, name: str):
+        """The body and spec of an object id, or the body (spec None) of a portable location."""
+        if name in self.world.objects:
+            return self.world.objects[name], self.world.object_specs[name]
+        place = self.world.places[name]
+        return place.body, None
+
+    def places_here(self) -> set[str]:
+        """The places within reach where the robot works (empty before the first go).
+
+        They are the place itself and the others of its fixture (a fridge and its shelves:
+        the robot stops at one spot in front of them all), and the props standing in any
+        of those (a plate put on the table), where their bodies are now.
+        """
+        if self.at is None:
+            return set()
+        fixture = self.world.places[self.at].parent or self.at
+        here = {n for n, p in self.world.places.items() if fixture in (n, p.parent)}
+        regions = [region_of(self.world, self.physics, n) for n in here]
+        for name, place in self.world.places.items():
+            if place.body is None or name in here or name == self.servo.holding:
+                continue
+            pos = np.array(self.physics.bind(place.body).xpos)
+            if any(r.contains(pos, margin=REACH_MARGIN, below=REACH_BELOW) for r in regions):
+                here.add(name)
+        return here
+
+    def within_reach(self, name: str) -> bool:
+        """Whether an object id or a place is within reach, read from the poses now.
+
+        Within reach are what the jaws hold, :meth:`places_here`, and the objects whose
+        centre lies in one of those places' regions (REACH_MARGIN and REACH_BELOW; a
+        fixed appliance by its footprint). A liquid is where its level was last left.
+        """
+        if self.at is None:
+            return False
+        if name == self.servo.holding:
+            return True
+        here = self.places_here()
+        if name in self.facts.liquids:
+            return self.facts.liquids[name] in here
+        if name in self.world.places:
+            return name in here
+        if name not in self.world.objects:
+            return False
+        bid = self.physics.bind(self.world.objects[name]).element_id
+        pos = np.array(self.physics.data.xpos[bid])
+        fixed = self.physics.model.body_jntnum[bid] == 0
+        for loc in here:
+            region = region_of(self.world, self.physics, loc)
+            point = np.r_[pos[:2], region.center[2]] if fixed else pos
+            if region.contains(point, margin=REACH_MARGIN, below=REACH_BELOW):
+                return True
+        return False
+
+    def tops(self, region: Region, name: str):
+        """Top heights of the objects resting in a region, other than ``name``, metres."""
+        for o, body in self.world.objects.items():
+            if o == name or o in self.facts.liquids:
+                continue
+            p, _ = self.body_pose(body)
+            if region.contains(p, margin=0.05):
+                yield p[2] + self.world.object_specs[o].extents[2] / 2
+
+    # -- base and arm ----------------------------------------------------------------------
+    def work_pose(self, target_xy: np.ndarray, *, height: float | None = None, skip: str | None = None):
+        """Base pose and arm extension that put the gripper above ``target_xy``.
+
+        The robot faces the place square on (along its approach heading) and slides sideways
+        to line up with the target, so the arm enters shelves and bins straight, not across
+        their side walls. Where the arm would pass over something taller than ``height``
+        (it descends with the hand), the approach turns by one of :data:`SWINGS` to pass
+        beside it; shelves are always entered square.
+
+        Returns:
+            The base's x and y (metres, world frame), its heading (radians) and the arm
+            extension (metres).
+        """
+        place = self.world.places[self.at]
+        heading = place.placement.approach[2] if place.placement is not None else 0.0
+        if height is not None and place.ceiling_z is None:
+            tall = self._taller_than(height, skip, target_xy)
+            if tall:
+                heading = max(SWINGS, key=lambda a: (min(self._arm_clearance(target_xy, heading + a, tall),
+                                                         SWING_ENOUGH), -abs(a))) + heading  # fmt: skip
+        facing = np.array([math.cos(heading), math.sin(heading)])
+        base = np.asarray(target_xy) - WORK_STANDOFF * facing
+        if place.placement is not None:
+            # Deep in a big place, the base stops short of its front edge (the mast would hit
+            # it) and the arm reaches further instead.
+            ax, ay, ayaw = place.placement.approach
+            square = np.array([math.cos(ayaw), math.sin(ayaw)])
+            ahead = float(np.dot(base - np.array([ax, ay]), square)) - MAX_BASE_AHEAD
+            if ahead > 0:
+                base = base - ahead / max(float(np.dot(facing, square)), 0.5) * facing
+        arm = float(np.linalg.norm(np.asarray(target_xy) - base)) - MAST_X - ARM_OFFSET
+        return float(base[0]), float(base[1]), heading, arm
+
+    def _taller_than(self, height: float, skip: str | None, near) -> list[tuple[np.ndarray, float]]:
+        """(centre, radius) of the objects near ``near`` whose tops are above ``height``."""
+        out = []
+        for o, body in self.world.objects.items():
+            if o in (skip, self.servo.holding) or o in self.facts.liquids:
+                continue
+            p, _ = self.body_pose(body)
+            ex = self.world.object_specs[o].extents
+            if p[2] + ex[2] / 2 > height and np.linalg.norm(p[:2] - np.asarray(near)) < WORK_STANDOFF + 0.3:
+                out.append((p[:2], max(ex[:2]) / 2))
+        return out
+
+    @staticmethod
+    def _arm_clearance(target_xy, heading: float, obstacles) -> float:
+        """Least distance from the arm's line (mast to target) to the obstacles' edges, metres."""
+        facing = np.array([math.cos(heading), math.sin(heading)])
+        a = np.asarray(target_xy) - (WORK_STANDOFF - MAST_X) * facing
+        b = np.asarray(target_xy)
+        out = np.inf
+        for q, r in obstacles:
+            t = float(np.clip(np.dot(q - a, b - a) / np.dot(b - a, b - a), 0.0, 1.0))
+            out = min(out, float(np.linalg.norm(q - (a + t * (b - a)))) - r)
+        return out
+
+    def aim(self, target_xy) -> tuple[float, float]:
+        """Heading and arm extension that reach ``target_xy`` from where the base actually is.
+
+        Aiming from the measured base pose removes the base's position error from the grasp.
+
+        Raises:
+            PrimitiveError: ``unreachable`` when the arm cannot extend that far.
+        """
+        pose = self.servo.pose()
+        d = np.asarray(target_xy) - np.array([pose.x, pose.y])
+        arm = float(np.hypot(*d)) - MAST_X - ARM_OFFSET
+        if not ARM_RANGE[0] <= arm <= ARM_RANGE[1]:
+            raise PrimitiveError("unreachable", f"arm extension {arm:.2f} m out of range")
+        return self.face(math.atan2(d[1], d[0])), arm
+
+    def face(self, yaw: float) -> float:
+        """The yaw target nearest the current one (no full turns)."""
+        now = self.servo.pose().yaw
+        return now + math.remainder(yaw - now, 2 * math.pi)
+
+    def stowed_arm(self) -> float:
+        """Arm extension for carrying: as short as keeps what the jaws hold clear of the mast."""
+        holding = self.servo.holding
+        if holding is None:
+            return ARM_RANGE[0]
+        body, spec = self.thing(holding)
+        grip = np.array(self.physics.bind(self.world.robot.grip_site).xpos)[:2]
+        centre, _ = self.body_pose(body)
+        if spec is not None:
+            half = max(spec.extents[:2]) / 2
+        else:
+            half = self.world.places[holding].region.half[0] / PROP_REGION_SHRINK
+        reach = float(np.linalg.norm(centre[:2] - grip)) + half  # how far the held thing extends from the grip
+        # The grip is MAST_X + ARM_OFFSET + arm ahead of the base centre; the mast's face at MAST_X + MAST_HALF.
+        return float(np.clip(reach + MAST_HALF + MAST_CLEARANCE - ARM_OFFSET, *ARM_RANGE))
+
+    # -- lift targets ------------------------------------------------------------------------
+    def hover(self, lift_at: float, clear_z: float | None = None, below: float = 0.0) -> float:
+        """Lift target for reaching in.
+
+        From above where there is room: the fingertips clear ``clear_z`` (the tallest thing
+        under the hand's path) and a bin's walls, and a carried thing that hangs ``below``
+        the fingertips clears them too. Under a shelf there is no room above, so
+        the hand comes in from the side, just above its grasp height.
+
+        Raises:
+            PrimitiveError: ``unreachable`` when the lift cannot go that high.
+        """
+        place = self.world.places[self.at]
+        hover = lift_at + HOVER
+        rim = place.rim_z
+        if place.body is not None:
+            # A prop's walls move with it: clear them where the prop stands now.
+            rim = float(self.physics.bind(place.body).xpos[2]) + (place.rim_z or 0.0)
+        tips = max(z for z in (clear_z, rim) if z is not None) if (clear_z or rim) else None
+        if tips is not None:
+            over = tips + below + RIM_CLEARANCE + FINGER_LENGTH - BASE_HEIGHT
+            room = place.ceiling_z is None or over + BASE_HEIGHT + HAND_HEIGHT <= place.ceiling_z
+            if room:
+                hover = max(hover, over)
+        return self.bounded(hover)
+
+    def below_ceiling(self, lift: float, need: float | None = None) -> float:
+        """A lift target capped so the hand stays under the shelf above (if any).
+
+        ``need`` is the lowest lift the motion needs (the grasp or release height): where the
+        hand cannot get that low under the shelf, or would touch the floor on the way in,
+        the place is out of reach.
+
+        Raises:
+            PrimitiveError: ``unreachable`` when the hand has no room there.
+        """
+        ceiling = self.world.places[self.at].ceiling_z
+        if ceiling is None:
+            return lift
+        cap = ceiling - HAND_HEIGHT - CEILING_CLEARANCE - BASE_HEIGHT
+        if need is not None and cap < need - DESCENT_SHORTFALL:
+            raise PrimitiveError("unreachable", f"no room for the hand under {self.at}: it would have to go "
+                                 f"{need - cap:.2f} m higher than the space allows")  # fmt: skip
+        if cap + BASE_HEIGHT - FINGER_LENGTH < FLOOR_CLEARANCE:
+            raise PrimitiveError(
+                "unreachable", f"{self.at} is too low: the fingers would drag on the floor to reach in"
+            )
+        return min(lift, cap)
+
+    @staticmethod
+    def bounded(lift: float) -> float:
+        """``lift`` itself, where the lift's range allows it.
+
+        Raises:
+            PrimitiveError: ``unreachable`` when it does not.
+        """
+        if not LIFT_RANGE[0] - BASE_HEIGHT <= lift <= LIFT_RANGE[1] - BASE_HEIGHT:
+            raise PrimitiveError("unreachable", f"the hand would need to be at {lift + BASE_HEIGHT:.2f} m")
+        return lift
