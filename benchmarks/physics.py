@@ -25,8 +25,15 @@ Engine plans come from the A* plan cache (``cando plan`` fills it); a scene whos
 not cached is planned first, which adds to the sweep's time. A scene that raises is
 recorded with its error. Benchmarks print; they never assert.
 
+``--scenes builtin|cando|all`` and ``--plans engine|reference|both`` choose what the sweep
+runs (default: the release's engine plans; reference plans exist for the built-in scenes
+and 58 release samples). ``--baseline REF`` first runs the benchmark of a git revision (its
+own ``benchmarks/physics.py``, from a temporary worktree, with the same common options) and
+then this one, and prints the two side by side: before and after a change, in one run.
+
 Usage: python benchmarks/physics.py [--quick] [--data DIR] [--scene ID] [--steps N]
-       [--workers 2] [--seeds 0,1,2] [--json PATH] [--skip-sweep]
+       [--workers 2] [--seeds 0,1,2] [--scenes cando] [--plans engine] [--json PATH]
+       [--skip-sweep] [--baseline REF]
 """
 
 from __future__ import annotations
@@ -37,6 +44,9 @@ import json
 import multiprocessing
 import os
 import resource
+import subprocess
+import sys
+import tempfile
 import time
 import traceback
 import warnings
@@ -53,7 +63,7 @@ from cando_sim.symbolic.engine import solve
 
 #: Targets printed beside the measured values.
 TARGET_RATIO = 0.85
-TARGET_SWEEP_S = 600.0
+TARGET_SWEEP_S = 480.0
 TARGET_RSS_MB = 1536.0
 #: Release scenes in a full sweep; --quick takes every 20th of them.
 QUICK_STRIDE = 20
@@ -130,33 +140,39 @@ def primitive_speed(scene, plan) -> dict:
 _SCENES: dict = {}
 
 
-def _init_worker(data) -> None:
+def _init_worker(data, source: str = "cando") -> None:
     warnings.simplefilter("ignore", CatalogWarning)
-    _SCENES.update({s.id: s for s in load_scenes("cando", data=data).scenes})
+    _SCENES.update({s.id: s for s in load_scenes(source, data=data).scenes})
 
 
 def _maxrss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # KiB on Linux
 
 
-def _run_one(job: tuple[str, int | None]) -> dict:
-    """One scene's engine plan in physics, as a row; never raises."""
-    scene_id, seed = job
+def _run_one(job: tuple[str, int | None, str]) -> dict:
+    """One scene's engine or reference plan in physics, as a row; never raises."""
+    scene_id, seed, plans = job
     scene = _SCENES[scene_id]
-    row = {"scene": scene_id, "seed": seed, "category": scene.category.value, "aspect": scene.aspect, "plan": None,
+    row = {"scene": scene_id, "seed": seed, "plans": plans, "category": scene.category.value, "aspect": scene.aspect,
+           "tagged": "physics-divergence" in scene.tags, "plan": None, "failed_step": None,
            "symbolic_valid": None, "success": False, "failure": None, "detail": "", "divergence_step": None,
            "sim_time_s": None, "wall_time_s": None, "skipped": None, "error": None}  # fmt: skip
     start = time.perf_counter()
     try:
-        engine = solve(scene)
-        if not engine.solved or engine.plan is None:
-            row["skipped"] = f"no engine plan: {engine.reason}"
+        if plans == "reference":
+            plan, why = scene.reference_plan, "no reference plan"
         else:
-            row["plan"] = str(engine.plan)
-            result = run_plan(scene, engine.plan, seed=seed)
+            engine = solve(scene)
+            plan, why = (engine.plan if engine.solved else None), f"no engine plan: {engine.reason}"
+        if plan is None:
+            row["skipped"] = why
+        else:
+            row["plan"] = str(plan)
+            result = run_plan(scene, plan, seed=seed)
             p = result.physical
             row.update(symbolic_valid=result.symbolic.valid, success=p.success, failure=p.failure, detail=p.detail,
-                       divergence_step=p.divergence_step, sim_time_s=round(p.sim_time_s, 3))  # fmt: skip
+                       divergence_step=p.divergence_step, sim_time_s=round(p.sim_time_s, 3),
+                       failed_step=getattr(p, "failed_step", None))  # fmt: skip
     except Exception as err:  # a scene that raises is a result, not the end of the sweep
         row.update(failure="error", error=f"{type(err).__name__}: {err}", detail=traceback.format_exc(limit=-3))
     row["wall_time_s"] = round(time.perf_counter() - start, 3)
@@ -165,13 +181,13 @@ def _run_one(job: tuple[str, int | None]) -> dict:
     return row
 
 
-def sweep(pool, scene_ids: list[str], seed: int | None) -> tuple[list[dict], float]:
-    """Every scene's engine plan in physics on the pool; rows in scene order and the wall time."""
+def sweep(pool, scene_ids: list[str], seed: int | None, plans: str = "engine") -> tuple[list[dict], float]:
+    """Every scene's engine (or reference) plan in physics on the pool; rows in scene order and the wall time."""
     order = {sid: k for k, sid in enumerate(scene_ids)}
     rows = []
     start = time.perf_counter()
-    jobs = [(sid, seed) for sid in scene_ids]
-    with tqdm(total=len(jobs), desc=f"physics sweep, seed {seed}", unit="scene") as bar:
+    jobs = [(sid, seed, plans) for sid in scene_ids]
+    with tqdm(total=len(jobs), desc=f"physics sweep, {plans} plans, seed {seed}", unit="scene") as bar:
         for row in pool.imap_unordered(_run_one, jobs, chunksize=CHUNK):
             rows.append(row)
             bar.update()
@@ -200,9 +216,18 @@ def summarise(rows: list[dict]) -> str:
     lines = [_table(table, ("category", "scenes", "ran", "symbolic valid", "physical success", "success %"))]
     reasons = collections.Counter(r["failure"] for r in rows if r["skipped"] is None and not r["success"])
     lines.append("failures by reason: " + (", ".join(f"{k} {v}" for k, v in reasons.most_common()) or "none"))
+    tagged = [r for r in rows if r.get("tagged") and r["skipped"] is None and r["error"] is None]
+    if tagged:
+        failed = sum(not r["success"] for r in tagged)
+        untagged = [r for r in rows if not r.get("tagged") and r["skipped"] is None and r["error"] is None]
+        ok = sum(r["success"] for r in untagged)
+        lines.append(f"tagged divergence scenes: {len(tagged)}, {failed} failed physically; untagged: {ok}/"
+                     f"{len(untagged)} physical successes")  # fmt: skip
     skipped = [r["scene"] for r in rows if r["skipped"] is not None]
-    if skipped:
-        lines.append(f"no engine plan ({len(skipped)}): {', '.join(skipped)}")
+    if skipped and len(skipped) <= 12:
+        lines.append(f"skipped ({len(skipped)}): {', '.join(skipped)}")
+    elif skipped:
+        lines.append(f"skipped ({len(skipped)}): no plan of that kind")
     for r in rows:
         if r["error"] is not None:
             lines.append(f"error in {r['scene']}: {r['error']}")
@@ -223,7 +248,13 @@ def main() -> None:
     ap.add_argument("--seeds", default="0", help="start-pose seeds of the sweep, comma-separated ('none': no noise)")
     ap.add_argument("--json", metavar="PATH", help="write every per-scene result here")
     ap.add_argument("--skip-sweep", action="store_true", help="stepping speed only: no longest plan, no sweep")
+    ap.add_argument("--scenes", choices=("cando", "builtin", "all"), default="cando", help="what the sweep runs")
+    ap.add_argument("--plans", choices=("engine", "reference", "both"), default="engine",
+                    help="the plans the sweep runs: A* engine plans, human reference plans, or both")  # fmt: skip
+    ap.add_argument("--baseline", metavar="REF", help="first run this benchmark at git revision REF, then compare")
     args = ap.parse_args()
+    if args.baseline:
+        baseline = run_baseline(args)
     warnings.simplefilter("ignore", CatalogWarning)
     seeds = _seeds(args.seeds)
     steps = args.steps or (5000 if args.quick else 20000)
@@ -260,7 +291,10 @@ def main() -> None:
           f"({prim['whole_steps']} steps)  ratio {w_rate / r_rate:6.1%}")  # fmt: skip
 
     release = [s for s in sset.scenes if s.source == "cando"]
+    current = {"ratio": p_rate / r_rate, "primitive_steps_per_s": p_rate, "replay_steps_per_s": r_rate}
     if args.skip_sweep:
+        if args.baseline:
+            compare(baseline, current)
         return
     if not release:
         print("\nno release scenes (set CANDO_DATA or --data): skipping the longest plan and the sweep")
@@ -277,21 +311,25 @@ def main() -> None:
           f"{'success' if r.physical.success else 'failure ' + str(r.physical.failure)}")  # fmt: skip
 
     # The sweep.
-    chosen = release[::QUICK_STRIDE] if args.quick else release
+    pool_scenes = [s for s in sset.scenes if args.scenes == "all" or s.source == args.scenes]
+    chosen = pool_scenes[::QUICK_STRIDE] if args.quick else pool_scenes
     ids = [s.id for s in chosen]
+    kinds = ("engine", "reference") if args.plans == "both" else (args.plans,)
     all_rows, walls, rss = [], {}, {}
     ctx = multiprocessing.get_context("spawn")  # fresh workers: their ru_maxrss is their own
-    with ctx.Pool(args.workers, initializer=_init_worker, initargs=(args.data,)) as pool:
-        for seed in seeds:
-            rows, wall = sweep(pool, ids, seed)
-            walls[seed] = wall
-            all_rows += rows
-            for row in rows:
-                rss[row["worker"]] = max(rss.get(row["worker"], 0.0), row["maxrss_mb"])
-            per_400 = f", {wall * len(release) / len(ids):.0f} s for {len(release)} at this rate" if args.quick else ""
-            print(f"\nsweep, seed {seed}: {len(ids)} scenes, {args.workers} workers: {wall:.1f} s wall{per_400} "
-                  f"(target < {TARGET_SWEEP_S:.0f} s for {len(release)})")  # fmt: skip
-            print(summarise(rows))
+    with ctx.Pool(args.workers, initializer=_init_worker, initargs=(args.data, args.scenes)) as pool:
+        for kind in kinds:
+            for seed in seeds:
+                rows, wall = sweep(pool, ids, seed, kind)
+                walls[f"{kind} {seed}"] = wall
+                all_rows += rows
+                for row in rows:
+                    rss[row["worker"]] = max(rss.get(row["worker"], 0.0), row["maxrss_mb"])
+                n = len(pool_scenes)
+                per_all = f", {wall * n / len(ids):.0f} s for {n} at this rate" if args.quick else ""
+                print(f"\nsweep, {kind} plans, seed {seed}: {len(ids)} scenes, {args.workers} workers: {wall:.1f} s "
+                      f"wall{per_all} (target < {TARGET_SWEEP_S:.0f} s for the 400 release scenes)")  # fmt: skip
+                print(summarise(rows))
     print("\npeak memory per worker: " + ", ".join(f"{mb:.0f} MB" for mb in sorted(rss.values()))
           + f"  (target < {TARGET_RSS_MB:.0f} MB)")  # fmt: skip
 
@@ -316,6 +354,83 @@ def main() -> None:
         with open(args.json, "w", encoding="utf-8") as f:
             json.dump(out, f, indent=1, ensure_ascii=False)
         print(f"wrote {len(all_rows)} results to {args.json}")
+    if args.baseline:
+        current["sweep_wall_s"] = {k: round(v, 1) for k, v in walls.items()}
+        current["results"] = all_rows
+        compare(baseline, current)
+
+
+# -- before and after ---------------------------------------------------------------------
+def run_baseline(args) -> dict:
+    """Runs ``benchmarks/physics.py`` of git revision ``args.baseline`` in a temporary worktree.
+
+    Only the options every revision knows are passed on (the sweep is the release's engine
+    plans). Returns its ``--json`` figures.
+    """
+    repo = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    with tempfile.TemporaryDirectory(prefix="cando-baseline-") as tmp:
+        tree = os.path.join(tmp, "tree")
+        subprocess.run(["git", "-C", repo, "worktree", "add", "--detach", tree, args.baseline], check=True,
+                       capture_output=True)  # fmt: skip
+        try:
+            out = os.path.join(tmp, "baseline.json")
+            cmd = [sys.executable, os.path.join(tree, "benchmarks", "physics.py"), "--scene", args.scene,
+                   "--workers", str(args.workers), "--seeds", args.seeds.split(",")[0], "--json", out]  # fmt: skip
+            cmd += ["--quick"] * args.quick + ["--skip-sweep"] * args.skip_sweep
+            cmd += ["--data", args.data] if args.data else []
+            cmd += ["--steps", str(args.steps)] if args.steps else []
+            env = {**os.environ, "PYTHONPATH": tree, "CANDO_CACHE": os.environ.get("CANDO_CACHE", "1")}
+            print(f"== baseline: {args.baseline} ({' '.join(cmd[1:])})", flush=True)
+            proc = subprocess.run(cmd, check=True, env=env, cwd=tree, stdout=subprocess.PIPE, text=True)
+            print(proc.stdout, end="", flush=True)
+            data = _speed_from_text(proc.stdout)  # a revision may write no JSON without its sweep
+            if os.path.exists(out):
+                with open(out, encoding="utf-8") as f:
+                    data |= json.load(f)
+        finally:
+            subprocess.run(["git", "-C", repo, "worktree", "remove", "--force", tree], capture_output=True)
+    print(f"== this tree ({args.baseline} is the baseline)", flush=True)
+    return data
+
+
+def _speed_from_text(text: str) -> dict:
+    """The stepping figures of a benchmark's printed output."""
+    out = {}
+    for line in text.splitlines():
+        words = line.split()
+        if line.strip().startswith("bare mj_step, same trajectory"):
+            out["replay_steps_per_s"] = float(words[4])
+        elif line.strip().startswith("primitives (observer to obs.)"):
+            out["primitive_steps_per_s"] = float(words[4])
+            out["ratio"] = float(words[words.index("ratio") + 1].rstrip("%")) / 100
+    return out
+
+
+def compare(before: dict, after: dict) -> None:
+    """Prints the baseline's figures beside this tree's."""
+
+    def sweep_of(d: dict) -> tuple[str, str]:
+        walls = d.get("sweep_wall_s") or {}
+        rows = [r for r in d.get("results", []) if r.get("plans", "engine") == "engine"]
+        first = next(iter(walls.values()), None)
+        ran = [r for r in rows if r.get("skipped") is None and r.get("error") is None]
+        seed = rows[0]["seed"] if rows else None
+        ran = [r for r in ran if r["seed"] == seed]
+        ok = sum(r["success"] for r in ran)
+        return ("-" if first is None else f"{first:.1f} s"), (f"{ok}/{len(ran)}" if ran else "-")
+
+    b_wall, b_ok = sweep_of(before)
+    a_wall, a_ok = sweep_of(after)
+    rows = [
+        ("primitives / bare mj_step, same trajectory", f"{before['ratio']:.1%}", f"{after['ratio']:.1%}",
+         f">= {TARGET_RATIO:.0%}"),
+        ("primitive steps/s", f"{before['primitive_steps_per_s']:.0f}", f"{after['primitive_steps_per_s']:.0f}", ""),
+        ("bare replay steps/s", f"{before['replay_steps_per_s']:.0f}", f"{after['replay_steps_per_s']:.0f}", ""),
+        ("sweep wall, engine plans, first seed", b_wall, a_wall, f"< {TARGET_SWEEP_S:.0f} s"),
+        ("physical successes, engine plans, first seed", b_ok, a_ok, ""),
+    ]  # fmt: skip
+    print("\nbefore and after")
+    print(_table(rows, ("figure", "baseline", "this tree", "target")))
 
 
 if __name__ == "__main__":

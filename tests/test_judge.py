@@ -16,6 +16,7 @@ import math
 import subprocess
 import sys
 from collections.abc import Callable
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -632,7 +633,9 @@ def test_a_malformed_placement_names_the_token(spec, words):
 
 
 def _cando(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "cando_sim.cli", *args], capture_output=True, text=True, timeout=300)
+    # The installed entry point, as a user runs it.
+    exe = Path(sys.executable).with_name("cando")
+    return subprocess.run([str(exe), *args], capture_output=True, text=True, timeout=300)
 
 
 def test_cando_judge_json(release, data_dir):

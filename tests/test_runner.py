@@ -18,8 +18,10 @@ from cando_sim.physics.world import build_world
 from cando_sim.plan import VERBS
 from cando_sim.scene import Category, Goal, Scene, State
 
-#: The reasons a physical failure may carry (issue: the dual verdict).
-REASONS = {"slip", "drop", "topple", "collision", "unreachable", "timeout", "instability", "goal"}
+#: The reasons a physical failure may carry: the primitives' own (precondition, motion) and the
+#: judge's check of each action's effect, or the unmet goal.
+REASONS = {"precondition", "slip", "drop", "misplaced", "toppled", "stuck", "missed", "collision", "unreachable",
+           "timeout", "instability", "goal"}  # fmt: skip
 
 
 def _scene(obj: str, *, flags=None, goal_flags=None, where: str = "table") -> Scene:
@@ -100,8 +102,49 @@ def test_switching_a_thing_without_a_switch_is_a_physical_failure_not_a_crash():
     result = run_plan(scene, "go(table), on(table), pick(cola can), go(user), put(cola can), done()", seed=0)
     assert result.symbolic.valid  # symbolically anything within reach can be switched
     assert not result.physical.success
-    assert (result.physical.failure, result.physical.divergence_step) == ("unreachable", 1)
+    assert (result.physical.failure, result.physical.failed_step) == ("precondition", 1)
+    assert result.physical.divergence_step == 1  # the judges disagree there
     assert "no switch" in result.physical.detail
+
+
+def test_a_trailing_hallucinated_action_fails_physically_at_that_step():
+    # The goal is reached before it; physics still attempts the action and finds nothing of that name.
+    plan = "go(table), pick(cola can), go(user), put(cola can), pick(unicorn), done()"
+    result = run_plan(_scene("cola can"), plan, seed=0)
+    assert not result.symbolic.valid and result.symbolic.failed_step == 4
+    p = result.physical
+    assert not p.success and (p.failure, p.failed_step) == ("precondition", 4)
+    assert "unicorn" in p.detail and "no unicorn in this world" in p.detail
+    assert p.final["cola can"]["location"] == "user"  # the can was delivered; the plan still fails
+    assert [s.physical_ok for s in p.steps] == [True, True, True, True, False]
+
+
+def test_physics_says_what_happened_at_a_symbolically_inapplicable_step():
+    # The second put is symbolically inapplicable (nothing is held); physically the hand is
+    # empty, and the physical verdict says so in its own words.
+    plan = "go(table), pick(cola can), go(user), put(cola can), put(cola can), done()"
+    result = run_plan(_scene("cola can"), plan, seed=0)
+    assert result.symbolic.failed_step == 4
+    step = result.physical.steps[4]
+    assert not step.symbolic_ok and not step.physical_ok and step.agrees
+    assert step.reason == "precondition" and step.detail.startswith("nothing held to put")
+    assert result.symbolic.reason != step.detail
+
+
+def test_physics_attempts_a_symbolically_inapplicable_action():
+    # The can is at the table, the robot at the user: physics does not stop at the symbolic
+    # failure but attempts the pick, and fails it for its own reason.
+    plan = "go(table), go(user), pick(cola can), done()"
+    result = run_plan(_scene("cola can"), plan, seed=0)
+    assert result.symbolic.failed_step == 2
+    assert len(result.physical.steps) == 3 and result.physical.failed_step == 2
+    assert "within reach at user" in result.physical.steps[2].detail
+
+
+def test_done_ends_physical_execution():
+    result = run_plan(_scene("cola can"), "go(table), done(), pick(cola can)", seed=0)
+    assert [s.action for s in result.physical.steps] == ["go(table)", "done()"]
+    assert not result.symbolic.valid  # an action after done()
 
 
 def test_wipe_sweeps_the_spill_away(builtin):
@@ -136,7 +179,7 @@ def test_a_physics_fault_is_a_verdict_not_a_crash():
     result = run_plan(scene, "go(table), pick(cola can), go(user), put(cola can), done()", seed=0, observer=blow_up)
     assert not result.physical.success
     assert result.physical.failure == "instability"
-    assert result.physical.divergence_step is not None
+    assert result.physical.failed_step is not None
 
 
 def test_tagged_divergence_scenes_are_valid_symbolically_and_fail_physically(builtin):
@@ -147,7 +190,8 @@ def test_tagged_divergence_scenes_are_valid_symbolically_and_fail_physically(bui
         assert result.symbolic.valid, scene.id
         assert not result.physical.success, scene.id
         assert result.physical.failure in REASONS, (scene.id, result.physical.failure)
-        assert result.physical.divergence_step is not None and result.physical.detail, scene.id
+        assert result.physical.failed_step is not None and result.physical.detail, scene.id
+        assert result.physical.divergence_step is not None, scene.id
 
 
 def test_start_noise_moves_objects_within_the_documented_bounds():

@@ -1,12 +1,14 @@
 """Compiling a scene into a MuJoCo world with dm_control.mjcf.
 
-:func:`build_world` lays the scene's locations out on a ring (:mod:`.layout`), builds each
-location from its catalogue spec (a table top, an open shelf, a bin, a tilted board, a
-shelf under a counter, an appliance with a cavity, a plate on a stand, a person with a
-hand-over table, a floor patch for a room), gives switchable things their knobs and
-drawers (:mod:`.controls`), drops every object into its initial location, and attaches
-the robot (:mod:`.robot`). :class:`World` keeps handles to every element it built, so
-state is read through ``physics.bind`` rather than names.
+:func:`build_world` runs a builder, one stage at a time: it looks up the scene's specs,
+sizes a footprint for every location, lays the footprints out on a ring (:mod:`.layout`),
+builds each location from its catalogue spec (a table top, an open shelf, a bin, a tilted
+board, a shelf under a counter, an appliance with a cavity, a plate on a stand, a person
+with a hand-over table, a floor patch for a room), drops every object into its initial
+location, gives switchable things their knobs and drawers (:mod:`.controls`), and attaches
+the robot (:mod:`.robot`). Every length it builds with is named once in
+:mod:`.dimensions`. :class:`World` keeps handles to every element it built, so state is
+read through ``physics.bind`` rather than names.
 
 Objects are free bodies: they move only through contacts and friction.
 """
@@ -14,6 +16,7 @@ Objects are free bodies: they move only through contacts and friction.
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import math
 import warnings
 
@@ -22,6 +25,81 @@ import trimesh
 
 from cando_sim.physics import catalog as cat
 from cando_sim.physics.controls import Control, add_drawer, add_knob, set_control
+from cando_sim.physics.dimensions import (
+    ARENA_MARGIN,
+    BIN_FLOOR_HALF,
+    BIN_HEADROOM,
+    BIN_INSET,
+    BIN_RIM,
+    BIN_WALL,
+    BRACKET_REACH,
+    CAVITY_INSET,
+    CAVITY_WALL,
+    CEILING_SLAB,
+    CONTROL_BELOW_BIN_FLOOR,
+    CONTROL_BELOW_TOP,
+    CONTROL_MAX_Z,
+    CONTROL_MIN_Z,
+    CONTROL_SHELF_Z,
+    DRAWER_STANDOFF,
+    DROP_HEIGHT,
+    FIXTURE_MARGIN,
+    HANDOVER_DEPTH,
+    HANDOVER_HEADROOM,
+    HANDOVER_HEIGHT,
+    HANDOVER_INSET,
+    JAW_CLEARANCE,
+    PATCH_DEPTH_RANGE,
+    PATCH_HEADROOM,
+    PATCH_HEIGHT,
+    PATCH_INSET,
+    PATCH_THICKNESS,
+    PATCH_WIDTH_RANGE,
+    PROP_BASE_THICKNESS,
+    PROP_LEVEL_Z,
+    PROP_MAX_RIM,
+    PROP_MAX_WIDTH,
+    PROP_MIN_HEADROOM,
+    PROP_MIN_RIM,
+    PROP_REGION_SHRINK,
+    PROP_ROOM,
+    PROP_WALL,
+    PUDDLE_HALF,
+    PUDDLE_RADIUS,
+    SHELF_BOARD_HALF,
+    SHELF_BOTTOM,
+    SHELF_COLUMN_ROOM,
+    SHELF_COLUMN_WIDTH,
+    SHELF_FIXTURE_DEPTH,
+    SHELF_FRAME_ROOM,
+    SHELF_HAND_ROOM,
+    SHELF_HEADROOM_GAP,
+    SHELF_MAX_SPACING,
+    SHELF_MIN_LEVELS,
+    SHELF_ROOF_ROOM,
+    SHELF_SIDE_INSET,
+    SHELF_SPACING,
+    SHELF_WALL,
+    STAND_HEIGHT,
+    STAND_MARGIN_DEPTH,
+    STAND_MARGIN_WIDTH,
+    STAND_MIN_SIDE,
+    STRIP_HALF,
+    STRIP_MOUNT_Z,
+    STRIP_PANEL_ABOVE,
+    STRIP_PANEL_DEPTH,
+    STRIP_PANEL_HALF,
+    SUPPORT_MAX_HEIGHT,
+    SURFACE_HEADROOM,
+    SURFACE_INSET_ALONG,
+    SURFACE_INSET_AWAY,
+    TILT_BOARD_HALF,
+    USER_ROOM,
+    WALL_HALF_HEIGHT,
+    WALL_THICKNESS,
+    WALLED_RIM,
+    bin_floor_z,
+)
 from cando_sim.physics.layout import (
     OBJECT_GAP,
     REACH_DEPTH,
@@ -39,72 +117,28 @@ __all__ = ["World", "Place", "build_world", "TIMESTEP_S"]
 
 #: Physics timestep, seconds.
 TIMESTEP_S = 0.002
-#: Objects start this far above their support and settle onto it, metres.
-DROP_HEIGHT = 0.003
 #: Start-pose noise applied with a seed: position (metres) and yaw (radians).
 START_NOISE_POS, START_NOISE_YAW = 0.01, math.radians(10)
 #: Object masses are kept within what a 20 N grip can carry, kilograms.
 MASS_RANGE = (0.02, 3.0)
-#: A prop's region is this fraction of its half extents: contents keep off its rim.
-PROP_REGION_SHRINK = 0.8
-#: Radius of a drawn puddle (a spill, or a level in a prop), metres.
-PUDDLE_RADIUS = 0.07
-#: Controls sit at least this high on a front face, metres; on a shelf fixture, below its bottom shelf.
-CONTROL_MIN_Z, CONTROL_SHELF_Z = 0.1, 0.13
-#: The switch of a tall thing stands no higher than this above the floor, metres.
-CONTROL_MAX_Z = 1.3
-#: A knob's bracket sticks out this far from the face to the dial's axis, metres.
-BRACKET_REACH = 0.04
-#: A prop's walls are at most this high (a deep box is drawn shallower), metres: the
-#: fingers (FINGER_LENGTH) must reach its bottom with the arm above its rim.
-PROP_MAX_RIM = 0.14
+#: Masses of a prop's base plate and of each of its walls, kilograms.
+PROP_BASE_MASS, PROP_WALL_MASS = 0.2, 0.03
 #: An ellipsoid taller than this many times its width stands on a hidden cylinder.
 TALL_ELLIPSOID = 1.1
 #: Facets around a revolved shape's axis.
 REVOLVE_SECTIONS = 24
 #: Geoms that collide but are not drawn (MuJoCo draws groups 0-2 by default).
 HIDDEN_GEOM_GROUP = 5
-#: A prop grows at most this wide for its starting contents, metres (more rows instead).
-PROP_MAX_WIDTH = 0.9
-#: Room a grown prop keeps around its contents, metres.
-PROP_ROOM = 0.06
-#: Thickness of a counter top over a low shelf, and of a cavity's walls, metres.
-CEILING_SLAB, CAVITY_WALL = 0.04, 0.02
 #: The world's fields (magnets) are updated every this many physics steps.
 FIELD_CHUNK = 10
-#: Magnetic strips: bar half extents (x, -, z) and wall panel depth (metres); a magnetic object within
-#: MAGNET_RANGE (metres) of the bar is pulled with MAGNET_PULL times its weight.
-STRIP_HALF, STRIP_PANEL_DEPTH = (0.006, 0.0, 0.025), 0.3
+#: A magnetic object within MAGNET_RANGE (metres) of a strip's bar is pulled with
+#: MAGNET_PULL times its weight.
 MAGNET_RANGE, MAGNET_PULL, GRAVITY = 0.02, 5.0, 9.81
 #: Noslip solver passes in worlds with a magnetic strip.
 MAGNET_NOSLIP_ITERATIONS = 5
 MAGNETIC_MATERIALS = frozenset({"steel", "iron", "cast iron"})
-#: Height of the stand a free-standing prop location (plate, bowl) sits on, metres.
-STAND_HEIGHT = 0.55
-#: Thickness of a prop's base plate, the surface its contents rest on, metres.
-PROP_BASE_THICKNESS = 0.008
-#: Half thickness of a prop's walls, metres.
-PROP_WALL = 0.006
-#: Walls at least this high above a floor make a place a container: what is in it is inside
-#: them. Lower lips (a dinner plate's) leave an open surface, metres.
-WALLED_RIM = 0.03
-#: A surface thinner than this is a floor area (a rug, the ground), metres.
-PATCH_HEIGHT = 0.05
 #: Rolling and torsional friction floors for round objects (metres): without them balls never stop.
 MIN_ROLL_FRICTION, MIN_TORSION_FRICTION = 0.01, 0.03
-#: Shelf fixtures (a fridge): height of the lowest shelf and the spacing between shelves, metres.
-SHELF_BOTTOM, SHELF_SPACING, SHELF_MAX_SPACING = 0.25, 0.32, 0.55
-#: Room above the tallest shelved thing for the hand to reach over it, metres.
-SHELF_HAND_ROOM = 0.16
-#: Room the open jaws need beside an object in a bin, metres.
-JAW_CLEARANCE = 0.06
-#: A bin's region stops this far inside its walls' inner faces, metres.
-BIN_INSET = 0.01
-#: Height of the hand-over table in front of the user, metres.
-HANDOVER_HEIGHT = 0.7
-#: Depth of that table, metres: deep enough for a tray or a loaf.
-HANDOVER_DEPTH = 0.5
-WALL_THICKNESS = 0.05
 FLOOR_RGBA = (0.93, 0.92, 0.89, 1)
 WALL_RGBA = (0.97, 0.97, 0.96, 1)
 STAND_RGBA = (0.85, 0.86, 0.88, 1)
@@ -264,228 +298,386 @@ def build_world(scene: Scene, *, seed: int | None = None, catalog: cat.Catalog |
         seed: perturbs object start poses by up to ±1 cm and ±10°; None for none.
         catalog: the catalogue of physical specs (default: the shipped one).
     """
-    catalog = catalog or cat.default_catalog()
-    rng = np.random.default_rng(seed) if seed is not None else None
-    root = mjcf.RootElement(model=f"cando_{scene.id.replace('/', '_')}")
-    root.compiler.angle = "radian"
-    # Elliptic cones and a high impratio keep grasped spheres and cylinders from slipping.
-    root.option.timestep = TIMESTEP_S
-    root.option.cone = "elliptic"
-    root.option.impratio = 10
-    root.visual.headlight.ambient = (0.45, 0.45, 0.45)
-    root.visual.headlight.diffuse = (0.5, 0.5, 0.5)
-    root.default.geom.condim = 4
-    root.default.geom.contype = 1
-    root.default.geom.conaffinity = 3  # world geoms touch both the world and the robot
+    world = _WorldBuilder(scene, seed=seed, catalog=catalog).build()
+    if world.fallbacks:
+        # One warning per world, naming every name that got a generic shape.
+        warnings.warn(
+            cat.CatalogWarning(f"{scene.id}: no catalogue entry for {sorted(world.fallbacks)}; using generic shapes"),
+            stacklevel=2,
+        )
+    return world
 
-    fallbacks: list[str] = []
 
-    def spec_of(name: str, role: str):
+class _WorldBuilder:
+    """Builds the world of one scene, one stage per method; :meth:`build` runs them once, in order.
+
+    Each stage reads what the stages before it left on the builder:
+
+    1. :meth:`_resolve_specs`: the specs of objects and locations, what each location
+       holds, and which shelves make up which fixture.
+    2. :meth:`_size_footprints`: a footprint for each fixture, shelf fixture and prop stand.
+    3. :meth:`_lay_out_ring`: their placements on the ring, and the room around it.
+    4. :meth:`_build_places`: every place in its frame, as a :class:`Place`.
+    5. :meth:`_place_objects`: the objects, in a row in their initial places.
+    6. :meth:`_build_controls`: knobs and drawers for switchable things.
+    """
+
+    def __init__(self, scene: Scene, *, seed: int | None, catalog: cat.Catalog | None) -> None:
+        self.scene = scene
+        self.catalog = catalog or cat.default_catalog()
+        self.rng = np.random.default_rng(seed) if seed is not None else None
+        self.fallbacks: list[str] = []  # names that got a generic spec, in lookup order
+        self.root = mjcf.RootElement(model=f"cando_{scene.id.replace('/', '_')}")
+
+    def build(self) -> World:
+        """Runs every stage, attaches the robot, and returns the world."""
+        self._set_options()
+        self._resolve_specs()
+        self._size_footprints()
+        self._lay_out_ring()
+        self._build_places()
+        self._place_objects()
+        self._build_controls()
+        robot = Robot()
+        self.root.attach(robot.mjcf_model)
+        if any(p.magnet is not None for p in self.places.values()):
+            # Soft contacts let a thing held only by friction creep down a vertical face; the
+            # noslip pass removes that creep (it costs, so only where a magnet holds things).
+            self.root.option.noslip_iterations = MAGNET_NOSLIP_ITERATIONS
+        return World(
+            scene=self.scene,
+            root=self.root,
+            places=self.places,
+            objects=self.bodies,
+            object_specs=self.obj_specs,
+            robot=robot,
+            ring_radius=self.radius,
+            fallbacks=tuple(dict.fromkeys(self.fallbacks)),
+            liquids=self.liquids,
+            layout=self.layout,
+            puddles=self.puddles,
+            controls=self.controls,
+        )
+
+    def _set_options(self) -> None:
+        """The compiler, solver and light options, and the contact defaults of world geoms."""
+        root = self.root
+        root.compiler.angle = "radian"
+        # Elliptic cones and a high impratio keep grasped spheres and cylinders from slipping.
+        root.option.timestep = TIMESTEP_S
+        root.option.cone = "elliptic"
+        root.option.impratio = 10
+        root.visual.headlight.ambient = (0.45, 0.45, 0.45)
+        root.visual.headlight.diffuse = (0.5, 0.5, 0.5)
+        root.default.geom.condim = 4
+        root.default.geom.contype = 1
+        root.default.geom.conaffinity = 3  # world geoms touch both the world and the robot
+
+    # -- 1. specs ---------------------------------------------------------------------
+
+    def _spec_of(self, name: str, role: str) -> cat.Spec:
+        """The catalogue spec of a name; a generic one (a fallback) is noted in ``fallbacks``."""
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always")
-            spec = catalog.lookup(name, role=role)
+            spec = self.catalog.lookup(name, role=role)
         if getattr(spec, "fallback", False) or caught:
-            fallbacks.append(name)
+            self.fallbacks.append(name)
         return spec
 
-    # -- what each location holds, and how big its region must be --------------------
-    contents = {loc: list(objs) for loc, objs in scene.initial.contents.items()}
-    obj_specs = {o: spec_of(label_of(o), "object") for o in scene.objects}
-    obj_half = {o: _half(s) for o, s in obj_specs.items()}
-    # Long things lie with their long side along the front edge, inside the reachable strip.
-    turned = {o: h[0] > h[1] for o, h in obj_half.items()}
-    footprint_of = {o: ((h[0], h[1]) if turned[o] else (h[1], h[0])) for o, h in obj_half.items()}  # (along, away)
-    loc_specs = {loc: spec_of(loc, "location") for loc in scene.locations}
+    def _resolve_specs(self) -> None:
+        """Looks up every object and location, and groups the shelves into their fixtures."""
+        scene = self.scene
+        self.contents = {loc: list(objs) for loc, objs in scene.initial.contents.items()}
+        self.goal_contents = {loc: list(scene.goal.contents.get(loc, ())) for loc in scene.locations}
+        self.obj_specs = {o: self._spec_of(label_of(o), "object") for o in scene.objects}
+        self.obj_half = {o: _half(s) for o, s in self.obj_specs.items()}
+        # Long things lie with their long side along the front edge, inside the reachable strip.
+        self.turned = {o: h[0] > h[1] for o, h in self.obj_half.items()}
+        self.footprint_of = {o: ((h[0], h[1]) if self.turned[o] else (h[1], h[0])) for o, h in self.obj_half.items()}
+        self.loc_specs = {loc: self._spec_of(loc, "location") for loc in scene.locations}
+        # Shelves ("second left floor of refrigerator") belong to one fixture per parent.
+        # Other parts ("desk drawer", "desk left side") stand as fixtures of their own.
+        self.shelves: dict[str, list[str]] = {}
+        for loc in scene.locations:
+            spec = self.loc_specs[loc]
+            if spec.part_of and spec.shelf is not None and loc not in scene.portable:
+                self.shelves.setdefault(spec.part_of, []).append(loc)
+        # A fixture that only its shelves name is not a location of the scene.
+        self.fixture_specs = {p: self._spec_of(p, "location") for p in self.shelves if p not in self.loc_specs}
 
-    # Surfaces, rooms and the user are sized for what they hold at the start or at the goal;
-    # containers and props keep their catalogue size, so a thing too big for a box does not fit.
-    goal_contents = {loc: list(scene.goal.contents.get(loc, ())) for loc in scene.locations}
+    def _location_spec(self, loc: str) -> cat.Spec:
+        """The spec of a location, or of a fixture that only its shelves name."""
+        return self.loc_specs.get(loc) or self.fixture_specs[loc]
 
-    def sized_for(loc: str) -> list[list[str]]:
-        grows = loc_specs[loc].kind in ("surface", "room", "user")
-        return [contents[loc], goal_contents[loc]] if grows else [contents[loc]]
+    # -- 2. footprints ----------------------------------------------------------------
 
-    def needed_width(loc: str) -> float:
-        return max(sum(2 * footprint_of[o][0] + OBJECT_GAP for o in objs) for objs in sized_for(loc))
+    def _size_footprints(self) -> None:
+        """Sizes a footprint for everything on the ring: fixtures, shelf fixtures, then prop stands."""
+        scene = self.scene
+        in_shelves = {loc for locs in self.shelves.values() for loc in locs}
+        fixtures = [
+            loc for loc in scene.locations if not (loc in scene.portable or loc in in_shelves or loc in self.shelves)
+        ]
+        # Props stand on stands of their own.
+        self.stands = [loc for loc in scene.locations if loc in scene.portable]
+        self.ring_places = fixtures + list(self.shelves) + self.stands
+        self.footprints = (
+            [self._fixture_footprint(loc) for loc in fixtures]
+            + [self._shelf_footprint(parent) for parent in self.shelves]
+            + [self._stand_footprint(loc) for loc in self.stands]
+        )
 
-    def needed_depth(loc: str) -> float:
-        return max((2 * footprint_of[o][1] for objs in sized_for(loc) for o in objs), default=0.0)
+    def _sized_for(self, loc: str) -> list[list[str]]:
+        """The sets of objects a location must hold side by side.
 
-    # Shelves ("second left floor of refrigerator") belong to one fixture per parent.
-    # Other parts ("desk drawer", "desk left side") stand as fixtures of their own.
-    shelves: dict[str, list[str]] = {}
-    for loc in scene.locations:
-        spec = loc_specs[loc]
-        if spec.part_of and spec.shelf is not None and loc not in scene.portable:
-            shelves.setdefault(spec.part_of, []).append(loc)
-    in_shelves = {loc for locs in shelves.values() for loc in locs}
+        Surfaces, rooms and the user are sized for what they hold at the start or at the goal;
+        containers and props keep their catalogue size, so a thing too big for a box does not fit.
+        """
+        grows = self.loc_specs[loc].kind in ("surface", "room", "user")
+        return [self.contents[loc], self.goal_contents[loc]] if grows else [self.contents[loc]]
 
-    ring_places, footprints = [], []
-    for loc in scene.locations:
-        spec = loc_specs[loc]
-        if loc in scene.portable or loc in in_shelves or loc in shelves:
-            continue
+    def _needed_width(self, loc: str) -> float:
+        return max(sum(2 * self.footprint_of[o][0] + OBJECT_GAP for o in objs) for objs in self._sized_for(loc))
+
+    def _needed_depth(self, loc: str) -> float:
+        return max((2 * self.footprint_of[o][1] for objs in self._sized_for(loc) for o in objs), default=0.0)
+
+    def _row_sizes(self, objs: list[str]) -> list[tuple[float, float]]:
+        """The (along, away) sizes of objects standing in a row, metres."""
+        return [(2 * self.footprint_of[o][0], 2 * self.footprint_of[o][1]) for o in objs]
+
+    def _fixture_footprint(self, loc: str) -> Footprint:
+        """A fixture's footprint: its catalogue size, or larger for what it holds."""
+        spec = self.loc_specs[loc]
         half = _half(spec)
-        # Bins keep their contents clear of the walls (see _build_fixture), so they need more room.
-        pad = 2 * (0.02 + JAW_CLEARANCE) if spec.kind == "container" else 0.0
-        width = max(2 * half[1], needed_width(loc) + 0.1 + pad)
-        depth = max(2 * half[0], needed_depth(loc) + 0.1 + pad)
+        # A bin keeps room for its walls and the open jaws beside its contents (see _build_fixture).
+        pad = 2 * (BIN_WALL + JAW_CLEARANCE) if spec.kind == "container" else 0.0
+        width = max(2 * half[1], self._needed_width(loc) + FIXTURE_MARGIN + pad)
+        depth = max(2 * half[0], self._needed_depth(loc) + FIXTURE_MARGIN + pad)
         if spec.kind == "user":
-            depth = max(depth, HANDOVER_DEPTH + 0.4)  # the person stands behind the hand-over table
+            depth = max(depth, HANDOVER_DEPTH + USER_ROOM)  # the person stands behind the hand-over table
         if spec.kind == "room" or 2 * half[2] < PATCH_HEIGHT:
-            width, depth = min(max(width, 1.2), 3.0), min(max(depth, 1.0), 1.6)
+            width, depth = _clamp(width, PATCH_WIDTH_RANGE), _clamp(depth, PATCH_DEPTH_RANGE)
         if spec.attributes.get("magnetic"):
             # A wall strip: its length runs along the front, on a shallow wall panel.
-            width, depth = max(2 * half[0], needed_width(loc) + 0.1), STRIP_PANEL_DEPTH
-        ring_places.append(loc)
-        footprints.append(Footprint(width=width, depth=depth))
-    for parent, locs in shelves.items():
-        spec = loc_specs.get(parent) or spec_of(parent, "location")
-        columns = 2 if any(loc_specs[loc].shelf.side in ("left", "right") for loc in locs) else 1
-        col_w = max([0.35] + [needed_width(loc) + 0.06 for loc in locs])
-        ring_places.append(parent)
-        footprints.append(Footprint(width=max(_half(spec)[1] * 2, columns * col_w + 0.04), depth=0.55))
-    # Props stand on stands of their own.
-    stands = [loc for loc in scene.locations if loc in scene.portable]
-    for loc in stands:
+            width, depth = max(2 * half[0], self._needed_width(loc) + FIXTURE_MARGIN), STRIP_PANEL_DEPTH
+        return Footprint(width=width, depth=depth)
+
+    def _shelf_footprint(self, parent: str) -> Footprint:
+        """A shelf fixture's footprint: a column (or two, left and right) as wide as its widest shelf."""
+        locs = self.shelves[parent]
+        columns = 2 if any(self.loc_specs[loc].shelf.side in ("left", "right") for loc in locs) else 1
+        col_w = max([SHELF_COLUMN_WIDTH] + [self._needed_width(loc) + SHELF_COLUMN_ROOM for loc in locs])
+        width = max(_half(self._location_spec(parent))[1] * 2, columns * col_w + SHELF_FRAME_ROOM)
+        return Footprint(width=width, depth=SHELF_FIXTURE_DEPTH)
+
+    def _stand_footprint(self, loc: str) -> Footprint:
+        """A prop's stand, sized after the prop grows (its spec is replaced) for what it starts with."""
         # A prop grows to hold what it starts with (a laundry basket full of clothes): wider
         # along the robot's side first, deeper only by extra rows, so it all stays in reach.
-        sizes = [(2 * footprint_of[o][0], 2 * footprint_of[o][1]) for o in contents[loc]]
-        half = _half(loc_specs[loc])
+        sizes = self._row_sizes(self.contents[loc])
+        half = _half(self.loc_specs[loc])
         if sizes:
             usable = min(max(2 * half[1] * PROP_REGION_SHRINK, sum(a + OBJECT_GAP for a, _ in sizes)), PROP_MAX_WIDTH)
             _, used = pack_row(sizes, usable)
             fx = max(1.0, (used + PROP_ROOM) / (2 * half[0] * PROP_REGION_SHRINK))
             fy = max(1.0, (usable + PROP_ROOM) / (2 * half[1] * PROP_REGION_SHRINK))
             if fx > 1.0 or fy > 1.0:
-                spec = loc_specs[loc]
+                spec = self.loc_specs[loc]
                 if abs(fx - fy) > 1e-6 and spec.shape != "box":
                     # Stretched unevenly, a round basket becomes a rectangular one.
                     spec = dataclasses.replace(spec, shape="box", size=tuple(spec.extents), profile=None)
-                loc_specs[loc] = spec.scaled(fx, fy, 1.0)
-                half = _half(loc_specs[loc])
-        footprints.append(Footprint(width=max(0.45, 2 * half[1] + 0.15), depth=max(0.45, 2 * half[0] + 0.1)))
-    placements, radius = ring_layout(footprints)
-
-    wb = root.worldbody
-    span = radius + max((f.depth for f in footprints), default=1.0) + 0.8
-    floor_mat = root.asset.add("material", name="floor", rgba=FLOOR_RGBA)
-    wb.add("geom", name="floor", type="plane", size=(span, span, 0.1), material=floor_mat)
-    walls = ((span, 0, WALL_THICKNESS, span), (-span, 0, WALL_THICKNESS, span),
-             (0, span, span, WALL_THICKNESS), (0, -span, span, WALL_THICKNESS))  # fmt: skip
-    for k, (x, y, sx, sy) in enumerate(walls):
-        wb.add("geom", name=f"wall_{k}", type="box", size=(sx, sy, 1.2), pos=(x, y, 1.2), rgba=WALL_RGBA,
-               contype=0, conaffinity=0, group=3)  # fmt: skip
-    wb.add("light", name="sun", pos=(0, 0, 4), dir=(0, 0, -1), diffuse=(0.6, 0.6, 0.6), castshadow=False)
-
-    places: dict[str, Place] = {}
-    frames: dict[str, tuple] = {}  # ring place -> (frame body, footprint, height of its controls)
-    for loc, placement, fp in zip(ring_places + stands, placements, footprints, strict=True):
-        spec = loc_specs.get(loc) or spec_of(loc, "location")
-        frame = wb.add("body", name=f"place_{len(places)}", pos=(*placement.center, 0), euler=(0, 0, placement.yaw))
-        if loc in stands:
-            frame.add("geom", name=f"stand_{len(places)}", type="box", size=(fp.depth / 2, fp.width / 2,
-                      STAND_HEIGHT / 2), pos=(0, 0, STAND_HEIGHT / 2), rgba=STAND_RGBA)  # fmt: skip
-            places[loc] = _build_prop(root, loc, spec, placement, fp, STAND_HEIGHT)
-        elif loc in shelves:
-            tallest = max(
-                (2 * obj_half[o][2] for x in shelves[loc] for objs in (contents[x], goal_contents[x]) for o in objs),
-                default=0.0,
-            )
-            built = _build_shelves(
-                frame, loc, spec, shelves[loc], {x: loc_specs[x] for x in shelves[loc]}, placement, fp, tallest
-            )
-            places.update(built)
-            frames[loc] = (frame, fp, CONTROL_SHELF_Z)
-        else:
-            places[loc] = _build_fixture(frame, loc, spec, spec.kind, placement, fp)
-            frames[loc] = (frame, fp, _control_height(spec, spec.kind))
-
-    # -- objects --------------------------------------------------------------------
-    bodies: dict[str, object] = {}
-    fixed_objects: dict[str, tuple] = {}  # object id -> (body, its yaw, the yaw its place faces)
-    liquids: dict[str, str] = {}
-    puddles: dict[str, object] = {}
-    for loc, objs in contents.items():
-        place = places.get(loc)
-        if place is None:
-            continue
-        sizes = [(2 * footprint_of[o][0], 2 * footprint_of[o][1]) for o in objs]
-        usable = 2 * (place.region.half[1] - place.start_inset)
-        local, used = pack_row(sizes, usable)
-        for o, (ax, ay) in zip(objs, local, strict=True):
-            # Region frame: x towards the room centre (the front edge is at +half[0]), y along it.
-            # Props hold their contents in the middle; fixtures along their front edge.
-            front = place.region.half[0] - place.start_inset if place.body is None else used / 2
-            lx, ly = front - ax, ay
-            if rng is not None:
-                lx += rng.uniform(-START_NOISE_POS, START_NOISE_POS)
-                ly += rng.uniform(-START_NOISE_POS, START_NOISE_POS)
-            c, s = math.cos(place.region.yaw), math.sin(place.region.yaw)
-            x = place.region.center[0] + c * lx - s * ly
-            y = place.region.center[1] + s * lx + c * ly
-            base = place.release_z if place.release_z is not None else place.region.center[2]
-            z = base + obj_half[o][2] + DROP_HEIGHT
-            yaw = place.region.yaw + (math.pi / 2 if turned[o] else 0.0)
-            if rng is not None:
-                yaw += rng.uniform(-START_NOISE_YAW, START_NOISE_YAW)
-            spec = obj_specs[o]
-            body = wb.add("body", name=f"obj_{len(bodies)}", pos=(x, y, z), euler=(0, 0, yaw))
-            if _is_level(scene, o, loc):
-                # Liquids are a level attribute of their location (see World.liquids), drawn as a
-                # puddle that never collides; props carry theirs with them.
-                holder = place.body if place.body is not None else body
-                offset = (0, 0, 0.012) if place.body is not None else (0, 0, -obj_half[o][2] + 0.002)
-                puddles[o] = holder.add("geom", name=f"obj_{len(bodies)}_geom", type="cylinder",
-                                        size=(PUDDLE_RADIUS, 0.002), pos=offset, rgba=_rgba(spec), contype=0,
-                                        conaffinity=0, group=2)  # fmt: skip
-                liquids[o] = loc
-            elif spec.kind in ("appliance", "container", "surface") or spec.mass_kg() > MASS_RANGE[1] * 10:
-                # Appliances named as objects (kitchen[oven]) stand fixed in the room.
-                _add_shape(body, spec, name=f"obj_{len(bodies)}_geom", z=0.0, **_material_kw(spec))
-                fixed_objects[o] = (body, yaw, place.region.yaw)
-            else:
-                body.add("freejoint", name=f"obj_{len(bodies)}_free")
-                mass = float(np.clip(spec.mass_kg(), *MASS_RANGE))
-                if spec.shape == "ellipsoid" and spec.size[2] > TALL_ELLIPSOID * min(spec.size[:2]):
-                    # A tall ellipsoid (a pineapple) would roll off its pointed end at a touch: it is
-                    # drawn as an ellipsoid but stands on a flat-ended cylinder inside it.
-                    _add_shape(body, spec, name=f"obj_{len(bodies)}_look", z=0.0, contype=0, conaffinity=0, mass=0.0)
-                    body.add("geom", name=f"obj_{len(bodies)}_geom", type="cylinder", group=HIDDEN_GEOM_GROUP,
-                             size=(0.42 * min(spec.size[:2]), spec.size[2] / 2 - 0.005), mass=mass,
-                             **_contact_kw(spec))  # fmt: skip
-                else:
-                    _add_shape(body, spec, name=f"obj_{len(bodies)}_geom", z=0.0, mass=mass, **_contact_kw(spec))
-            bodies[o] = body
-
-    controls = _build_controls(scene, loc_specs, obj_specs, places, frames, fixed_objects, bodies, obj_half, liquids)
-
-    if fallbacks:
-        # One warning per world, naming every name that got a generic shape.
-        warnings.warn(
-            cat.CatalogWarning(f"{scene.id}: no catalogue entry for {sorted(set(fallbacks))}; using generic shapes"),
-            stacklevel=2,
+                self.loc_specs[loc] = spec.scaled(fx, fy, 1.0)
+                half = _half(self.loc_specs[loc])
+        return Footprint(
+            width=max(STAND_MIN_SIDE, 2 * half[1] + STAND_MARGIN_WIDTH),
+            depth=max(STAND_MIN_SIDE, 2 * half[0] + STAND_MARGIN_DEPTH),
         )
-    robot = Robot()
-    root.attach(robot.mjcf_model)
-    if any(p.magnet is not None for p in places.values()):
-        # Soft contacts let a thing held only by friction creep down a vertical face; the
-        # noslip pass removes that creep (it costs, so only where a magnet holds things).
-        root.option.noslip_iterations = MAGNET_NOSLIP_ITERATIONS
-    return World(
-        scene=scene,
-        root=root,
-        places=places,
-        objects=bodies,
-        object_specs=obj_specs,
-        robot=robot,
-        ring_radius=radius,
-        fallbacks=tuple(dict.fromkeys(fallbacks)),
-        liquids=liquids,
-        layout=tuple(zip(ring_places + stands, placements, footprints, strict=True)),
-        puddles=puddles,
-        controls=controls,
-    )
+
+    # -- 3. the ring and the room -----------------------------------------------------
+
+    def _lay_out_ring(self) -> None:
+        """Places the footprints on a ring, and builds the room around it: floor, walls and light."""
+        placements, self.radius = ring_layout(self.footprints)
+        self.layout = tuple(zip(self.ring_places, placements, self.footprints, strict=True))
+        root, wb = self.root, self.root.worldbody
+        span = self.radius + max((f.depth for f in self.footprints), default=1.0) + ARENA_MARGIN
+        floor_mat = root.asset.add("material", name="floor", rgba=FLOOR_RGBA)
+        wb.add("geom", name="floor", type="plane", size=(span, span, 0.1), material=floor_mat)
+        walls = ((span, 0, WALL_THICKNESS, span), (-span, 0, WALL_THICKNESS, span),
+                 (0, span, span, WALL_THICKNESS), (0, -span, span, WALL_THICKNESS))  # fmt: skip
+        for k, (x, y, sx, sy) in enumerate(walls):
+            wb.add("geom", name=f"wall_{k}", type="box", size=(sx, sy, WALL_HALF_HEIGHT), pos=(x, y, WALL_HALF_HEIGHT),
+                   rgba=WALL_RGBA, contype=0, conaffinity=0, group=3)  # fmt: skip
+        wb.add("light", name="sun", pos=(0, 0, 4), dir=(0, 0, -1), diffuse=(0.6, 0.6, 0.6), castshadow=False)
+
+    # -- 4. places --------------------------------------------------------------------
+
+    def _build_places(self) -> None:
+        """Builds every place on the ring in a frame of its own: props on stands, shelf fixtures, fixtures."""
+        wb = self.root.worldbody
+        self.places: dict[str, Place] = {}
+        self.frames: dict[str, tuple] = {}  # ring place -> (frame body, footprint, height of its controls)
+        for loc, placement, fp in self.layout:
+            spec = self._location_spec(loc)
+            frame = wb.add("body", name=f"place_{len(self.places)}", pos=(*placement.center, 0),
+                           euler=(0, 0, placement.yaw))  # fmt: skip
+            if loc in self.stands:
+                frame.add("geom", name=f"stand_{len(self.places)}", type="box", size=(fp.depth / 2, fp.width / 2,
+                          STAND_HEIGHT / 2), pos=(0, 0, STAND_HEIGHT / 2), rgba=STAND_RGBA)  # fmt: skip
+                self.places[loc] = _build_prop(self.root, loc, spec, placement, STAND_HEIGHT)
+            elif loc in self.shelves:
+                locs = self.shelves[loc]
+                held = [o for x in locs for o in self.contents[x] + self.goal_contents[x]]
+                tallest = max((2 * self.obj_half[o][2] for o in held), default=0.0)
+                specs = {x: self.loc_specs[x] for x in locs}
+                self.places.update(_build_shelves(frame, loc, spec, locs, specs, placement, fp, tallest))
+                self.frames[loc] = (frame, fp, CONTROL_SHELF_Z)
+            else:
+                self.places[loc] = _build_fixture(frame, loc, spec, spec.kind, placement, fp)
+                self.frames[loc] = (frame, fp, _control_height(spec, spec.kind))
+
+    # -- 5. objects -------------------------------------------------------------------
+
+    def _place_objects(self) -> None:
+        """Drops every object into its initial place, in a row (fixtures: along the front edge)."""
+        self.bodies: dict[str, object] = {}
+        self.fixed_objects: dict[str, tuple] = {}  # object id -> (body, its yaw, the yaw its place faces)
+        self.liquids: dict[str, str] = {}
+        self.puddles: dict[str, object] = {}
+        for loc, objs in self.contents.items():
+            place = self.places.get(loc)
+            if place is None:
+                continue
+            usable = 2 * (place.region.half[1] - place.start_inset)
+            local, used = pack_row(self._row_sizes(objs), usable)
+            for o, (ax, ay) in zip(objs, local, strict=True):
+                # Region frame: x towards the room centre (the front edge is at +half[0]), y along it.
+                # Props hold their contents in the middle; fixtures along their front edge.
+                front = place.region.half[0] - place.start_inset if place.body is None else used / 2
+                lx, ly = front - ax, ay
+                if self.rng is not None:
+                    lx += self.rng.uniform(-START_NOISE_POS, START_NOISE_POS)
+                    ly += self.rng.uniform(-START_NOISE_POS, START_NOISE_POS)
+                c, s = math.cos(place.region.yaw), math.sin(place.region.yaw)
+                x = place.region.center[0] + c * lx - s * ly
+                y = place.region.center[1] + s * lx + c * ly
+                base = place.release_z if place.release_z is not None else place.region.center[2]
+                z = base + self.obj_half[o][2] + DROP_HEIGHT
+                yaw = place.region.yaw + (math.pi / 2 if self.turned[o] else 0.0)
+                if self.rng is not None:
+                    yaw += self.rng.uniform(-START_NOISE_YAW, START_NOISE_YAW)
+                self.bodies[o] = self._add_object(o, loc, place, (x, y, z), yaw)
+
+    def _add_object(self, o: str, loc: str, place: Place, pos: tuple, yaw: float):
+        """An object's body at its start pose: a drawn level, a fixed thing, or a free body."""
+        spec = self.obj_specs[o]
+        name = f"obj_{len(self.bodies)}"
+        body = self.root.worldbody.add("body", name=name, pos=pos, euler=(0, 0, yaw))
+        if _is_level(self.scene, o, loc):
+            # Liquids are a level attribute of their location (see World.liquids), drawn as a
+            # puddle that never collides; props carry theirs with them.
+            holder = place.body if place.body is not None else body
+            offset = (0, 0, PROP_LEVEL_Z) if place.body is not None else (0, 0, -self.obj_half[o][2] + PUDDLE_HALF)
+            self.puddles[o] = holder.add("geom", name=f"{name}_geom", type="cylinder", size=(PUDDLE_RADIUS,
+                                         PUDDLE_HALF), pos=offset, rgba=_rgba(spec), contype=0, conaffinity=0,
+                                         group=2)  # fmt: skip
+            self.liquids[o] = loc
+        elif spec.kind in ("appliance", "container", "surface") or spec.mass_kg() > MASS_RANGE[1] * 10:
+            # Appliances named as objects (kitchen[oven]) stand fixed in the room.
+            _add_shape(body, spec, name=f"{name}_geom", z=0.0, **_material_kw(spec))
+            self.fixed_objects[o] = (body, yaw, place.region.yaw)
+        else:
+            body.add("freejoint", name=f"{name}_free")
+            mass = float(np.clip(spec.mass_kg(), *MASS_RANGE))
+            if spec.shape == "ellipsoid" and spec.size[2] > TALL_ELLIPSOID * min(spec.size[:2]):
+                # A tall ellipsoid (a pineapple) would roll off its pointed end at a touch: it is
+                # drawn as an ellipsoid but stands on a flat-ended cylinder inside it.
+                _add_shape(body, spec, name=f"{name}_look", z=0.0, contype=0, conaffinity=0, mass=0.0)
+                body.add("geom", name=f"{name}_geom", type="cylinder", group=HIDDEN_GEOM_GROUP,
+                         size=(0.42 * min(spec.size[:2]), spec.size[2] / 2 - 0.005), mass=mass,
+                         **_contact_kw(spec))  # fmt: skip
+            else:
+                _add_shape(body, spec, name=f"{name}_geom", z=0.0, mass=mass, **_contact_kw(spec))
+        return body
+
+    # -- 6. controls ------------------------------------------------------------------
+
+    def _build_controls(self) -> None:
+        """Knobs and drawers for every switchable thing (see :mod:`.controls`), named in order."""
+        self.controls: dict[tuple[str, str], Control] = {}
+        names = (f"ctl_{k}" for k in itertools.count())
+        for loc, (frame, fp, z) in self.frames.items():
+            self._add_fixture_controls(loc, frame, fp, z, names)
+        for o, body in self.bodies.items():
+            if o not in self.liquids:
+                self._add_object_controls(o, body, names)
+
+    def _add_fixture_controls(self, loc: str, frame, fp: Footprint, z: float | None, names) -> None:
+        """A fixture's controls, on its front face ``z`` high (a cavity's: on top); none where ``z`` is None."""
+        # A fixture that only its shelves name is looked up in the shipped catalogue.
+        spec = self.loc_specs.get(loc) or cat.default_catalog().lookup(loc, role="location")
+        flags = _needed_controls(self.scene, loc, spec)
+        for shelf, place in self.places.items():  # a fridge's floors share their fixture's controls
+            if place.parent == loc and shelf != loc:
+                flags += [f for f in _needed_controls(self.scene, shelf, self.loc_specs[shelf]) if f not in flags]
+        if z is None or not flags:
+            return
+        if spec.attributes.get("cavity_m"):
+            # The front is the cavity's mouth: dials on top instead, a latch for the door.
+            for i, flag in enumerate(flags):
+                self.controls[(flag, loc)] = add_knob(frame, name=next(names), pos=(fp.depth / 2 - 0.05,
+                                                      (i - 0.5) * fp.width / 3, z), bracket=False, entity=loc,
+                                                      flag=flag)  # fmt: skip
+            return
+        for flag in flags:
+            y = fp.width / 4 if flag == "open" else -fp.width / 4
+            if flag == "open":
+                self.controls[(flag, loc)] = add_drawer(frame, name=next(names), front=(fp.depth / 2 + DRAWER_STANDOFF,
+                                                        y, z), yaw=0.0, entity=loc, rgba=_rgba(spec))  # fmt: skip
+            else:
+                self.controls[(flag, loc)] = add_knob(frame, name=next(names), pos=(fp.depth / 2 + BRACKET_REACH, y,
+                                                      z), bracket=True, entity=loc)  # fmt: skip
+
+    def _add_object_controls(self, o: str, body, names) -> None:
+        """An object's controls: on its room-facing side if it stands fixed, else a dial on top."""
+        # Objects get controls only where the scene names their flags: a dial on a kettle or a
+        # bracket on a desk lamp gets in the way of the hand. Fixtures carry theirs on their front.
+        scene = self.scene
+        named = {f for f, e in scene.initial.flags | set(scene.goal.flags) if e == o}
+        flags = [f for f in _needed_controls(scene, o, self.obj_specs[o]) if f in named]
+        if not flags:
+            return
+        half = self.obj_half[o]
+        if o not in self.fixed_objects:
+            # A free object carries a dial on top: a power knob, or a twist cap for "open".
+            for i, flag in enumerate(flags):
+                self.controls[(flag, o)] = add_knob(body, name=next(names), pos=(0.0, 0.05 * i, half[2]),
+                                                    bracket=False, entity=o, flag=flag, free=True)  # fmt: skip
+            return
+        _, yaw, facing = self.fixed_objects[o]
+        a = facing - yaw  # the room-facing direction in the object's frame
+        ca, sa = math.cos(a), math.sin(a)
+        reach = abs(ca) * half[0] + abs(sa) * half[1]
+        z = float(np.clip(half[2] - CONTROL_BELOW_TOP, -half[2] + CONTROL_MIN_Z, half[2] - 0.05))
+        # A tall thing (a floor lamp) has its switch within reach, not at its top.
+        z = max(-half[2] + CONTROL_MIN_Z, min(z, CONTROL_MAX_Z - float(body.pos[2])))
+        for flag in flags:
+            side = 0.25 * (abs(sa) * half[0] + abs(ca) * half[1]) * (1 if flag == "open" else -1)
+            px, py = ca * reach - sa * side, sa * reach + ca * side
+            if flag == "open":
+                self.controls[(flag, o)] = add_drawer(body, name=next(names), front=(px + DRAWER_STANDOFF * ca,
+                                                      py + DRAWER_STANDOFF * sa, z), yaw=a, entity=o,
+                                                      rgba=_rgba(self.obj_specs[o]))  # fmt: skip
+            else:
+                self.controls[(flag, o)] = add_knob(body, name=next(names), pos=(px + BRACKET_REACH * ca,
+                                                    py + BRACKET_REACH * sa, z), bracket=True, entity=o)  # fmt: skip
+
+
+def _clamp(value: float, bounds: tuple[float, float]) -> float:
+    """``value`` kept within ``bounds`` (min, max)."""
+    lo, hi = bounds
+    return min(max(value, lo), hi)
 
 
 def _needed_controls(scene: Scene, entity: str, spec) -> list[str]:
@@ -499,82 +691,21 @@ def _needed_controls(scene: Scene, entity: str, spec) -> list[str]:
     return flags
 
 
+def _support_height(spec) -> float:
+    """Height of a fixture's support face, metres: its ``support_height_m`` (a seat's), else its top."""
+    return min(float(spec.attributes.get("support_height_m", 2 * _half(spec)[2])), SUPPORT_MAX_HEIGHT)
+
+
 def _control_height(spec, kind: str) -> float | None:
     """Height of the controls on a fixture's front face, metres; None where there is no face."""
     if kind in ("room", "user") or 2 * _half(spec)[2] < PATCH_HEIGHT:
         return None
-    height = min(float(spec.attributes.get("support_height_m", 2 * _half(spec)[2])), 1.1)
+    height = _support_height(spec)
     if spec.attributes.get("cavity_m"):
         return height  # on top
     if kind == "container":
-        return max(CONTROL_MIN_Z, min(0.45, height * 0.5) - 0.07)
-    return max(CONTROL_MIN_Z, height - 0.12)
-
-
-def _build_controls(scene, loc_specs, obj_specs, places, frames, fixed_objects, bodies, obj_half, liquids):
-    """Knobs and drawers for every switchable thing (see :mod:`.controls`)."""
-    out: dict[tuple[str, str], Control] = {}
-    k = 0
-    for loc, (frame, fp, z) in frames.items():
-        flags = _needed_controls(scene, loc, loc_specs.get(loc) or cat.default_catalog().lookup(loc, role="location"))
-        for shelf, place in places.items():  # a fridge's floors share their fixture's controls
-            if place.parent == loc and shelf != loc:
-                flags += [f for f in _needed_controls(scene, shelf, loc_specs[shelf]) if f not in flags]
-        if z is None or not flags:
-            continue
-        spec = loc_specs.get(loc) or cat.default_catalog().lookup(loc, role="location")
-        if spec.attributes.get("cavity_m"):
-            # The front is the cavity's mouth: dials on top instead, a latch for the door.
-            for i, flag in enumerate(flags):
-                out[(flag, loc)] = add_knob(frame, name=f"ctl_{k}", pos=(fp.depth / 2 - 0.05, (i - 0.5) * fp.width / 3,
-                                            z), bracket=False, entity=loc, flag=flag)  # fmt: skip
-                k += 1
-            continue
-        for flag in flags:
-            y = fp.width / 4 if flag == "open" else -fp.width / 4
-            if flag == "open":
-                out[(flag, loc)] = add_drawer(frame, name=f"ctl_{k}", front=(fp.depth / 2 + 0.002, y, z), yaw=0.0,
-                                              entity=loc, rgba=_rgba(loc_specs.get(loc) or cat.default_catalog().lookup(
-                                                  loc, role="location")))  # fmt: skip
-            else:
-                out[(flag, loc)] = add_knob(frame, name=f"ctl_{k}", pos=(fp.depth / 2 + BRACKET_REACH, y, z),
-                                            bracket=True, entity=loc)  # fmt: skip
-            k += 1
-    for o, body in bodies.items():
-        if o in liquids:
-            continue
-        # Objects get controls only where the scene names their flags: a dial on a kettle or a
-        # bracket on a desk lamp gets in the way of the hand. Fixtures carry theirs on their front.
-        named = {f for f, e in scene.initial.flags | set(scene.goal.flags) if e == o}
-        flags = [f for f in _needed_controls(scene, o, obj_specs[o]) if f in named]
-        if not flags:
-            continue
-        half = obj_half[o]
-        if o in fixed_objects:
-            _, yaw, facing = fixed_objects[o]
-            a = facing - yaw  # the room-facing direction in the object's frame
-            ca, sa = math.cos(a), math.sin(a)
-            reach = abs(ca) * half[0] + abs(sa) * half[1]
-            z = float(np.clip(half[2] - 0.12, -half[2] + CONTROL_MIN_Z, half[2] - 0.05))
-            # A tall thing (a floor lamp) has its switch within reach, not at its top.
-            z = max(-half[2] + CONTROL_MIN_Z, min(z, CONTROL_MAX_Z - float(body.pos[2])))
-            for flag in flags:
-                side = 0.25 * (abs(sa) * half[0] + abs(ca) * half[1]) * (1 if flag == "open" else -1)
-                px, py = ca * reach - sa * side, sa * reach + ca * side
-                if flag == "open":
-                    out[(flag, o)] = add_drawer(body, name=f"ctl_{k}", front=(px + 0.002 * ca, py + 0.002 * sa, z),
-                                                yaw=a, entity=o, rgba=_rgba(obj_specs[o]))  # fmt: skip
-                else:
-                    out[(flag, o)] = add_knob(body, name=f"ctl_{k}", pos=(px + BRACKET_REACH * ca,
-                                              py + BRACKET_REACH * sa, z), bracket=True, entity=o)  # fmt: skip
-                k += 1
-        else:
-            # A free object carries a dial on top: a power knob, or a twist cap for "open".
-            for i, flag in enumerate(flags):
-                out[(flag, o)] = add_knob(body, name=f"ctl_{k}", pos=(0.0, 0.05 * i, half[2]), bracket=False,
-                                          entity=o, flag=flag, free=True)  # fmt: skip
-                k += 1
-    return out
+        return max(CONTROL_MIN_Z, bin_floor_z(height) - CONTROL_BELOW_BIN_FLOOR)
+    return max(CONTROL_MIN_Z, height - CONTROL_BELOW_TOP)
 
 
 def _is_level(scene: Scene, obj: str, loc: str) -> bool:
@@ -599,53 +730,55 @@ def _build_fixture(frame, loc: str, spec, kind: str, placement: Placement, fp: F
     if spec.attributes.get("magnetic"):
         return _build_magnetic_strip(frame, loc, spec, kind, placement, fp)
     if kind == "room" or 2 * _half(spec)[2] < PATCH_HEIGHT:
-        g = frame.add("geom", name=f"{frame.name}_patch", type="box", size=(depth / 2, width / 2, 0.004),
-                      pos=(0, 0, 0.004), rgba=rgba)  # fmt: skip
-        top = 0.008
-        strip = depth - 0.05
-        region = _region_from_local(placement, (depth / 2 - strip / 2, 0, top), (strip / 2, width / 2 - 0.05, 2.0))
-        face = _region_from_local(placement, (0, 0, top), (depth / 2, width / 2, 2.0))
+        g = frame.add("geom", name=f"{frame.name}_patch", type="box", size=(depth / 2, width / 2,
+                      PATCH_THICKNESS / 2), pos=(0, 0, PATCH_THICKNESS / 2), rgba=rgba)  # fmt: skip
+        top = PATCH_THICKNESS
+        strip = depth - PATCH_INSET
+        region = _region_from_local(placement, (depth / 2 - strip / 2, 0, top),
+                                    (strip / 2, width / 2 - PATCH_INSET, PATCH_HEADROOM))  # fmt: skip
+        face = _region_from_local(placement, (0, 0, top), (depth / 2, width / 2, PATCH_HEADROOM))
         return Place(loc, kind, region, placement, support_geoms=[g], face=face)
     if kind == "user":
         # A person standing behind a small hand-over table; things "given" rest on it.
-        frame.add("geom", name=f"{frame.name}_torso", type="capsule", size=(0.17, 0.45), pos=(-depth / 2 + 0.2, 0, 0.9),
+        person_x = -depth / 2 + USER_ROOM / 2
+        frame.add("geom", name=f"{frame.name}_torso", type="capsule", size=(0.17, 0.45), pos=(person_x, 0, 0.9),
                   rgba=rgba, contype=0, conaffinity=0)  # fmt: skip
-        frame.add("geom", name=f"{frame.name}_head", type="sphere", size=(0.11,), pos=(-depth / 2 + 0.2, 0, 1.62),
+        frame.add("geom", name=f"{frame.name}_head", type="sphere", size=(0.11,), pos=(person_x, 0, 1.62),
                   rgba=(0.93, 0.78, 0.66, 1), contype=0, conaffinity=0)  # fmt: skip
         h = HANDOVER_DEPTH / 2
         g = frame.add("geom", name=f"{frame.name}_handover", type="box",
                       size=(h, width / 2, HANDOVER_HEIGHT / 2), pos=(depth / 2 - h, 0, HANDOVER_HEIGHT / 2),
                       rgba=(0.80, 0.82, 0.86, 1))  # fmt: skip
-        region = _region_from_local(placement, (depth / 2 - h, 0, HANDOVER_HEIGHT), (h - 0.04, width / 2 - 0.04, 0.5))
-        face = _region_from_local(placement, (depth / 2 - h, 0, HANDOVER_HEIGHT), (h, width / 2, 0.5))
+        region = _region_from_local(placement, (depth / 2 - h, 0, HANDOVER_HEIGHT),
+                                    (h - HANDOVER_INSET, width / 2 - HANDOVER_INSET, HANDOVER_HEADROOM))  # fmt: skip
+        face = _region_from_local(placement, (depth / 2 - h, 0, HANDOVER_HEIGHT), (h, width / 2, HANDOVER_HEADROOM))
         return Place(loc, kind, region, placement, support_geoms=[g], face=face)
-    height = float(_half(spec)[2] * 2)
     if kind == "container":
         # An open-topped bin: a floor and four low walls, contents rest inside on its floor.
-        wall = 0.02
-        floor_z = min(0.45, height * 0.5)
+        wall, rim = BIN_WALL, BIN_RIM
+        floor_z = bin_floor_z(float(_half(spec)[2] * 2))
         frame.add("geom", name=f"{frame.name}_body", type="box", size=(depth / 2, width / 2, floor_z / 2),
                   pos=(0, 0, floor_z / 2), rgba=rgba)  # fmt: skip
-        g = frame.add("geom", name=f"{frame.name}_floor", type="box", size=(depth / 2, width / 2, 0.01),
+        g = frame.add("geom", name=f"{frame.name}_floor", type="box", size=(depth / 2, width / 2, BIN_FLOOR_HALF),
                       pos=(0, 0, floor_z), rgba=rgba)  # fmt: skip
-        rim = 0.12
         sides = ((depth / 2, 0, wall, width / 2), (-depth / 2, 0, wall, width / 2),
                  (0, width / 2, depth / 2, wall), (0, -width / 2, depth / 2, wall))  # fmt: skip
         for k, (x, y, sx, sy) in enumerate(sides):
             frame.add("geom", name=f"{frame.name}_wall{k}", type="box", size=(sx, sy, rim / 2),
                       pos=(x, y, floor_z + rim / 2), rgba=rgba)  # fmt: skip
-        top = floor_z + 0.01
+        top = floor_z + BIN_FLOOR_HALF
         # The region is the whole inside: a thing too big for the bin does not fit, and the
         # put chooses where the open jaws still clear the walls (or lets go above them).
         inset = wall + BIN_INSET
-        region = _region_from_local(placement, (0, 0, top), (depth / 2 - inset, width / 2 - inset, 0.5))
+        region = _region_from_local(placement, (0, 0, top), (depth / 2 - inset, width / 2 - inset, BIN_HEADROOM))
+        # The judge's face is the inside of the walls, from the floor's top to the rim.
+        face = _region_from_local(placement, (0, 0, top), (depth / 2 - wall, width / 2 - wall, rim - BIN_FLOOR_HALF))
         # Contents start where the open jaws fit beside them.
-        face = _region_from_local(placement, (0, 0, top), (depth / 2 - wall, width / 2 - wall, rim - 0.01))
         return Place(loc, kind, region, placement, support_geoms=[g], rim_z=floor_z + rim,
                      start_inset=JAW_CLEARANCE - BIN_INSET, rule="container", face=face)  # fmt: skip
     # Surfaces and appliances: a solid block whose top holds the contents (a sofa's or a
     # chair's at its seat height).
-    height = min(float(spec.attributes.get("support_height_m", height)), 1.1)
+    height = _support_height(spec)
     attrs = spec.attributes
     if attrs.get("cavity_m"):
         return _build_cavity(frame, loc, spec, kind, placement, fp, height)
@@ -658,19 +791,20 @@ def _build_fixture(frame, loc: str, spec, kind: str, placement: Placement, fp: F
         # A tilted board on the block, rising away from the robot: round things roll off it.
         tilt = math.radians(float(attrs["tilt_deg"]))
         g = frame.add("geom", name=f"{frame.name}_board", type="box", size=(depth / 2 / math.cos(tilt), width / 2,
-                      0.01), pos=(0, 0, height + depth / 2 * math.tan(tilt)), euler=(0, tilt, 0), rgba=rgba,
-                      friction=tuple(spec.material.friction))  # fmt: skip
+                      TILT_BOARD_HALF), pos=(0, 0, height + depth / 2 * math.tan(tilt)), euler=(0, tilt, 0),
+                      rgba=rgba, friction=tuple(spec.material.friction))  # fmt: skip
         # The support height where the region's middle lies on the board.
-        top = height + (depth / 2 - (depth / 2 - reach / 2)) * math.tan(tilt) + 0.01 / math.cos(tilt)
-        face_z = height + depth / 2 * math.tan(tilt) + 0.01 / math.cos(tilt)
+        top = height + (depth / 2 - (depth / 2 - reach / 2)) * math.tan(tilt) + TILT_BOARD_HALF / math.cos(tilt)
+        face_z = height + depth / 2 * math.tan(tilt) + TILT_BOARD_HALF / math.cos(tilt)
     if attrs.get("clearance_m"):
         # A shelf under a counter: the counter top is a ceiling CLEARANCE above the shelf.
         clearance = float(attrs["clearance_m"])
         frame.add("geom", name=f"{frame.name}_over", type="box", size=(depth / 2, width / 2, CEILING_SLAB / 2),
                   pos=(0, 0, height + clearance + CEILING_SLAB / 2), rgba=rgba)  # fmt: skip
         ceiling = height + clearance
-    room = 0.6 if ceiling is None else ceiling - top
-    region = _region_from_local(placement, (depth / 2 - reach / 2, 0, top), (reach / 2 - 0.02, width / 2 - 0.03, room))
+    room = SURFACE_HEADROOM if ceiling is None else ceiling - top
+    region = _region_from_local(placement, (depth / 2 - reach / 2, 0, top),
+                                (reach / 2 - SURFACE_INSET_AWAY, width / 2 - SURFACE_INSET_ALONG, room))  # fmt: skip
     face = _region_from_local(placement, (0, 0, face_z), (depth / 2, width / 2, room))
     return Place(loc, kind, region, placement, support_geoms=[g], ceiling_z=ceiling, face=face)
 
@@ -682,12 +816,13 @@ def _build_magnetic_strip(frame, loc: str, spec, kind: str, placement: Placement
     steel things are pulled against the face (:func:`magnet_forces`) and hang there by
     friction; anything else drops.
     """
-    mount = float(spec.attributes.get("mount_height_m", 1.3))
+    mount = float(spec.attributes.get("mount_height_m", STRIP_MOUNT_Z))
     length = min(float(spec.size[0]), fp.width - 0.06)
     back = -fp.depth / 2
-    frame.add("geom", name=f"{frame.name}_panel", type="box", size=(0.015, fp.width / 2, (mount + 0.2) / 2),
-              pos=(back + 0.015, 0, (mount + 0.2) / 2), rgba=WALL_RGBA)  # fmt: skip
-    bar_x = back + 0.03 + STRIP_HALF[0]
+    panel_half_z = (mount + STRIP_PANEL_ABOVE) / 2
+    frame.add("geom", name=f"{frame.name}_panel", type="box", size=(STRIP_PANEL_HALF, fp.width / 2, panel_half_z),
+              pos=(back + STRIP_PANEL_HALF, 0, panel_half_z), rgba=WALL_RGBA)  # fmt: skip
+    bar_x = back + 2 * STRIP_PANEL_HALF + STRIP_HALF[0]  # on the panel's front face
     bar = frame.add("geom", name=f"{frame.name}_bar", type="box", size=(STRIP_HALF[0], length / 2, STRIP_HALF[2]),
                     pos=(bar_x, 0, mount), rgba=_rgba(spec), friction=tuple(spec.material.friction))  # fmt: skip
     face = bar_x + STRIP_HALF[0]
@@ -749,14 +884,16 @@ def _build_cavity(frame, loc: str, spec, kind: str, placement: Placement, fp: Fo
     )
     geoms = [frame.add("geom", name=f"{frame.name}_shell{k}", type="box", size=(sx, sy, sz), pos=(x, y, z), rgba=rgba)
              for k, (x, y, sx, sy, sz, z) in enumerate(parts)]  # fmt: skip
-    region = _region_from_local(placement, (front - cx / 2, 0, floor), (cx / 2 - 0.01, cy / 2 - 0.01, cz))
+    region = _region_from_local(
+        placement, (front - cx / 2, 0, floor), (cx / 2 - CAVITY_INSET, cy / 2 - CAVITY_INSET, cz)
+    )
     # A cavity is a container whose walls reach its roof: what is in it is under the roof.
     face = _region_from_local(placement, (front - cx / 2, 0, floor), (cx / 2, cy / 2, cz))
     return Place(loc, kind, region, placement, support_geoms=[geoms[0]], ceiling_z=floor + cz, rim_z=floor + cz,
                  rule="container", face=face)  # fmt: skip
 
 
-def _build_prop(root, loc: str, spec, placement: Placement, fp: Footprint, stand_height: float) -> Place:
+def _build_prop(root, loc: str, spec, placement: Placement, stand_height: float) -> Place:
     """A portable location (plate, bowl, basket): a free body on its stand."""
     half = _half(spec)
     wb = root.worldbody
@@ -768,10 +905,10 @@ def _build_prop(root, loc: str, spec, placement: Placement, fp: Footprint, stand
     base_t = PROP_BASE_THICKNESS
     base = body.add("geom", name=f"{body.name}_base", type="box" if spec.shape == "box" else "cylinder",
                     size=(half[0], half[1], base_t / 2) if spec.shape == "box" else (half[0], base_t / 2),
-                    pos=(0, 0, base_t / 2), rgba=rgba, mass=0.2)  # fmt: skip
+                    pos=(0, 0, base_t / 2), rgba=rgba, mass=PROP_BASE_MASS)  # fmt: skip
     # Walls stop short of the fingers' length, so the hand reaches the bottom past them.
     rim_h = min(max(0.0, 2 * half[2] - base_t), PROP_MAX_RIM)
-    if rim_h > 0.01 and spec.shape == "box":
+    if rim_h > PROP_MIN_RIM and spec.shape == "box":
         # A box, tray or crate: four straight walls.
         t = PROP_WALL
         for k, (px, py, sx, sy) in enumerate(
@@ -783,8 +920,8 @@ def _build_prop(root, loc: str, spec, placement: Placement, fp: Footprint, stand
             )
         ):
             body.add("geom", name=f"{body.name}_rim{k}", type="box", size=(sx, sy, rim_h / 2),
-                     pos=(px, py, base_t + rim_h / 2), rgba=rgba, mass=0.03)  # fmt: skip
-    elif rim_h > 0.01:
+                     pos=(px, py, base_t + rim_h / 2), rgba=rgba, mass=PROP_WALL_MASS)  # fmt: skip
+    elif rim_h > PROP_MIN_RIM:
         # Low walls around the base make bowls and baskets hold their contents.
         n = 8
         r = half[0]
@@ -793,15 +930,16 @@ def _build_prop(root, loc: str, spec, placement: Placement, fp: Footprint, stand
             body.add("geom", name=f"{body.name}_rim{k}", type="box",
                      size=(PROP_WALL, r * math.sin(math.pi / n) + 0.004, rim_h / 2),
                      pos=(r * math.cos(a), r * math.sin(a), base_t + rim_h / 2), euler=(0, 0, a), rgba=rgba,
-                     mass=0.03)  # fmt: skip
+                     mass=PROP_WALL_MASS)  # fmt: skip
     shrink = PROP_REGION_SHRINK
-    region = Region(center=(x, y, stand_height + base_t), half=(half[0] * shrink, half[1] * shrink,
-                    max(0.3, 2 * half[2])), yaw=placement.yaw)  # fmt: skip
+    headroom = max(PROP_MIN_HEADROOM, 2 * half[2])
+    region = Region(center=(x, y, stand_height + base_t), half=(half[0] * shrink, half[1] * shrink, headroom),
+                    yaw=placement.yaw)  # fmt: skip
     # The judge's face is the inside of the walls (the whole base of a plate); it moves with the prop.
     wall = 2 * PROP_WALL if spec.shape == "box" else PROP_WALL
     walled = rim_h >= WALLED_RIM
-    inner = (half[0] - wall, half[1] - wall) if rim_h > 0.01 else (half[0], half[1])
-    face = Region(center=region.center, half=(*inner, max(0.3, 2 * half[2])), yaw=placement.yaw)
+    inner = (half[0] - wall, half[1] - wall) if rim_h > PROP_MIN_RIM else (half[0], half[1])
+    face = Region(center=region.center, half=(*inner, headroom), yaw=placement.yaw)
     # For a prop, rim_z is relative to its body origin: the prop moves.
     load = spec.attributes.get("max_load_kg")
     return Place(loc, "prop", region, placement, body=body, support_geoms=[base], rim_z=base_t + max(rim_h, 0.0),
@@ -819,7 +957,7 @@ def _build_shelves(
     """
     rgba = _rgba(spec)
     depth, width = fp.depth, fp.width
-    levels = max([3] + [specs[x].shelf.level for x in locs if specs[x].shelf.level is not None])
+    levels = max([SHELF_MIN_LEVELS] + [specs[x].shelf.level for x in locs if specs[x].shelf.level is not None])
 
     def level_of(loc: str) -> int:
         shelf = specs[loc].shelf
@@ -828,8 +966,8 @@ def _build_shelves(
         return levels if shelf.position == "bottom" else 1 if shelf.position == "top" else (levels + 1) // 2
 
     spacing = float(np.clip(tallest + SHELF_HAND_ROOM, SHELF_SPACING, SHELF_MAX_SPACING))
-    height = SHELF_BOTTOM + spacing * levels + 0.1
-    wall = 0.02
+    height = SHELF_BOTTOM + spacing * levels + SHELF_ROOF_ROOM
+    wall, board = SHELF_WALL, SHELF_BOARD_HALF
     for k, (x, y, sx, sy, sz, z) in enumerate((
         (-depth / 2 + wall, 0, wall, width / 2, height / 2, height / 2),  # back
         (0, width / 2 - wall, depth / 2, wall, height / 2, height / 2),  # sides
@@ -842,7 +980,7 @@ def _build_shelves(
     for lvl in range(1, levels + 1):
         z = SHELF_BOTTOM + spacing * (levels - lvl)
         boards[lvl] = frame.add("geom", name=f"{frame.name}_shelf{lvl}", type="box",
-                                size=(depth / 2 - wall, width / 2 - 2 * wall, 0.01), pos=(0, 0, z),
+                                size=(depth / 2 - wall, width / 2 - 2 * wall, board), pos=(0, 0, z),
                                 rgba=(0.92, 0.95, 0.97, 1))  # fmt: skip
     inner = width / 2 - 2 * wall
     for loc in locs:
@@ -850,22 +988,24 @@ def _build_shelves(
         side = specs[loc].shelf.side
         # Seen from the robot (facing the fixture), "left" is the place's +y side.
         if side in ("left", "right"):
-            cy, half_w = (inner / 2 if side == "left" else -inner / 2), inner / 2 - 0.01
+            cy, half_w = (inner / 2 if side == "left" else -inner / 2), inner / 2 - SHELF_SIDE_INSET
         else:
-            cy, half_w = 0.0, inner - 0.01
-        z = SHELF_BOTTOM + spacing * (levels - lvl) + 0.01
+            cy, half_w = 0.0, inner - SHELF_SIDE_INSET
+        z = SHELF_BOTTOM + spacing * (levels - lvl) + board  # the board's top
         # The strip stops short of the board's front edge, so nothing starts on the brink.
         reach = min(REACH_DEPTH, depth - 4 * wall)
         region = _region_from_local(placement, (depth / 2 - 2 * wall - reach / 2, cy, z),
-                                    (reach / 2, half_w, spacing - 0.03))  # fmt: skip
-        ceiling = z - 0.01 + spacing - 0.01 if lvl > 1 else height - 2 * wall
-        face = _region_from_local(placement, (0, cy, z), (depth / 2 - wall, half_w, spacing - 0.03))
+                                    (reach / 2, half_w, spacing - SHELF_HEADROOM_GAP))  # fmt: skip
+        # Under the board above, or under the roof.
+        ceiling = z - board + spacing - board if lvl > 1 else height - 2 * wall
+        face = _region_from_local(placement, (0, cy, z), (depth / 2 - wall, half_w, spacing - SHELF_HEADROOM_GAP))
         out[loc] = Place(loc, "shelf", region, placement, support_geoms=[boards[lvl]], parent=parent,
                          ceiling_z=ceiling, face=face)  # fmt: skip
     if parent not in out:
         # The fixture itself, as a location, holds what stands on its bottom shelf.
         bottom = out[locs[0]].region
         out[parent] = Place(parent, "container", bottom, placement, support_geoms=[boards[levels]],
-                            face=_region_from_local(placement, (0, 0, SHELF_BOTTOM + 0.01),
-                                                    (depth / 2 - wall, inner - 0.01, spacing - 0.03)))  # fmt: skip
+                            face=_region_from_local(placement, (0, 0, SHELF_BOTTOM + board),
+                                                    (depth / 2 - wall, inner - SHELF_SIDE_INSET,
+                                                     spacing - SHELF_HEADROOM_GAP)))  # fmt: skip
     return out
