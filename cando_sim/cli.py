@@ -349,29 +349,92 @@ def cmd_data_fetch(args) -> int:
     return EXIT_OK if report.ok else EXIT_USAGE
 
 
-def cmd_eval(args) -> int:
-    import os
+def _build_planners(names: Sequence[str], models: Sequence[str], options: dict) -> list[tuple[str, str, object]]:
+    """Builds each planner once, in the parent, so an unknown planner or a bad option fails at once.
 
-    from cando_sim.evaluation.jobs import SweepConfig, accepted_options, planner_class
-    from cando_sim.evaluation.selector import SelectorError, select_scenes
-    from cando_sim.evaluation.store import ResultStore, StoreError
-    from cando_sim.evaluation.sweep import git_commit, make_jobs, run_sweep
-    from cando_sim.release.source import find_data_dir
+    A planner built with a model is built once per ``--model``; the others once, with no model.
 
-    planners = list(dict.fromkeys(p.strip() for item in args.planner for p in item.split(",") if p.strip()))
-    options = _given_options(args)
-    for name in planners:
+    Returns:
+        ``(planner, model, instance)`` triples, in the order asked.
+    """
+    from cando_sim.evaluation.jobs import accepted_options, planner_class, takes_model
+
+    built = []
+    for name in names:
         try:
             cls = planner_class(name)
-            cls(**accepted_options(cls, {"seed": 0} | options))
         except KeyError as err:
             raise CliError(f"--planner: {err.args[0]}") from None
-        except (TypeError, ValueError, OSError) as err:
-            raise CliError(f"planner {name}: {err}") from None
+        for model in (models or [""]) if takes_model(cls) else [""]:
+            given = {"seed": 0} | options | ({"model": model} if model else {})
+            try:
+                built.append((name, model, cls(**accepted_options(cls, given))))
+            except (TypeError, ValueError, OSError) as err:
+                raise CliError(f"planner {name}: {err}") from None
         ignored = sorted(set(options) - set(accepted_options(cls, options)))
         if ignored:
             print(f"note: planner {name} ignores {', '.join('--' + k.replace('_', '-') for k in ignored)}",
                   file=sys.stderr)  # fmt: skip
+    return built
+
+
+def _preflight(built, *, network: bool) -> None:
+    """Checks every model planner before any run; a failure is a usage error (exit 2)."""
+    from cando_sim.evaluation.preflight import PreflightError, run_preflight
+
+    try:
+        result = run_preflight(built, network=network)
+    except PreflightError as err:
+        hint = "\n(--no-preflight skips the key and server checks, e.g. to replay cached answers)" if network else ""
+        raise CliError(f"preflight failed:\n{err}{hint}") from None
+    for note in result.notes:
+        print(f"note: {note}", file=sys.stderr)
+
+
+def _config_summary(rows, configs) -> list[dict]:
+    """Per configuration: runs, symbolic and physical % (JSON numbers; None where there are none), errors."""
+    from cando_sim.evaluation.report import _pct
+
+    out = []
+    for c in configs:
+        rs = [r for r in rows if r.configuration == c]
+        physics = any(r.physics for r in rs)
+        out.append(c.to_dict() | {
+            "label": c.label(),
+            "runs": len(rs),
+            "symbolic_pct": _pct(sum(bool(r.symbolic_valid) for r in rs), len(rs)),
+            "physical_pct": _pct(sum(bool(r.physical_success) for r in rs), len(rs)) if physics else None,
+            "errors": sum(r.status == "error" for r in rs),
+            "timeouts": sum(r.status == "timeout" for r in rs),
+        })  # fmt: skip
+    return out
+
+
+def _summary_table(summary: list[dict]) -> str:
+    show = lambda x: "-" if x is None else f"{x:.1f}" if isinstance(x, float) else str(x)  # noqa: E731
+    return format_table([(c["label"], c["runs"], show(c["symbolic_pct"]), show(c["physical_pct"]), c["errors"],
+                          c["timeouts"]) for c in summary],
+                        ("configuration", "runs", "symbolic %", "physical %", "errors", "timeouts"))  # fmt: skip
+
+
+def _all_failed(summary: list[dict]) -> list[str]:
+    return [c["label"] for c in summary if c["runs"] and c["errors"] + c["timeouts"] == c["runs"]]
+
+
+def cmd_eval(args) -> int:
+    import os
+
+    from cando_sim.evaluation.config import run_versions
+    from cando_sim.evaluation.jobs import SweepConfig
+    from cando_sim.evaluation.selector import SelectorError, select_scenes
+    from cando_sim.evaluation.store import ResultStore, StoreError
+    from cando_sim.evaluation.sweep import git_commit, job_key, make_jobs, run_sweep
+    from cando_sim.release.source import find_data_dir
+
+    planners = list(dict.fromkeys(p.strip() for item in args.planner for p in item.split(",") if p.strip()))
+    models = list(dict.fromkeys(args.model or []))
+    options = _given_options(args)
+    options.pop("model", None)
     if args.seeds < 1:
         raise CliError(f"--seeds {args.seeds}: expected a count of at least 1")
     if args.workers is not None and args.workers < 1:
@@ -380,6 +443,7 @@ def cmd_eval(args) -> int:
         raise CliError("--address needs --backend ray")
     if args.video and not args.physics:
         raise CliError("--video needs --physics")
+    built = _build_planners(planners, models, options)
     if args.backend == "ray":
         try:
             import ray  # noqa: F401
@@ -393,6 +457,7 @@ def cmd_eval(args) -> int:
         raise CliError(str(err)) from None
     for where, message in selection.errors:
         print(f"warning: skipped {where}: {message}", file=sys.stderr)
+    _preflight(built, network=args.preflight)
     needs_release = any(s.source == "cando" for s in selection.scenes)
     out = Path(args.out)
     config = SweepConfig(
@@ -401,20 +466,24 @@ def cmd_eval(args) -> int:
         data=str(find_data_dir(args.data)) if needs_release else None,
         guidance=args.guidance,
         images=args.images,
+        goals=args.goals,
         planner_options=tuple(sorted(options.items())),
         video_dir=str(out.with_name(out.stem + ".videos").resolve()) if args.video else None,
         backend=args.backend,
         commit=git_commit(),
     )
-    jobs = make_jobs(selection.scenes, planners, range(args.seeds))
+    jobs = make_jobs(selection.scenes, [(name, model) for name, model, _ in built], range(args.seeds))
     workers = args.workers or os.cpu_count() or 1
     try:
         with ResultStore(out) as store:
             store.claim_settings(config.settings())
+            mixed = store.claim_versions(run_versions(config.commit), allow_mixed=args.allow_mixed)
+            for diff in mixed:
+                print(f"note: --allow-mixed: the store has rows of other versions ({diff})", file=sys.stderr)
             summary = run_sweep(store, jobs, config, workers=workers, address=args.address,
                                 progress=not args.json, retry_failed=args.retry_errors,
                                 scenes=selection.scenes)  # fmt: skip
-            keys = {(j.scene, j.planner, j.seed) for j in jobs}
+            keys = {job_key(j, config) for j in jobs}
             rows = [r for r in store.rows() if r.key in keys]
     except StoreError as err:
         raise CliError(f"--out: {err}") from None
@@ -422,28 +491,23 @@ def cmd_eval(args) -> int:
         print(f"cando eval: interrupted; the finished rows are in {out}: run the same command to resume",
               file=sys.stderr)  # fmt: skip
         return 130
-    table = []
-    for p in planners:
-        rs = [r for r in rows if r.planner == p]
-        sym = sum(bool(r.symbolic_valid) for r in rs)
-        phys = sum(bool(r.physical_success) for r in rs)
-        table.append((p, len(rs), f"{100 * sym / len(rs):.1f}" if rs else "-",
-                      f"{100 * phys / len(rs):.1f}" if rs and args.physics else "-",
-                      sum(r.status != "ok" for r in rs)))  # fmt: skip
-    data = summary.to_dict() | {
-        "out": str(out),
-        "scenes": len(selection.scenes),
-        "planners": {p: {"runs": n, "symbolic_pct": s, "physical_pct": ph, "errors": e} for p, n, s, ph, e in table},
-    }
+    configs = list(dict.fromkeys(config.configuration(j) for j in jobs))
+    table = _config_summary(rows, configs)
+    data = summary.to_dict() | {"out": str(out), "scenes": len(selection.scenes), "configurations": table}
     text = (
-        f"{summary.jobs} runs ({len(selection.scenes)} scenes x {len(planners)} planners x {args.seeds} "
+        f"{summary.jobs} runs ({len(selection.scenes)} scenes x {len(configs)} configurations x {args.seeds} "
         f"seed{'s' * (args.seeds != 1)}): "
         f"{summary.ran} run now, {summary.skipped} already in the store; {summary.errors} errors, "
         f"{summary.timeouts} timeouts; {summary.wall_s:.1f} s on {workers} {args.backend} workers -> {out}\n\n"
-        + format_table(table, ("planner", "runs", "symbolic %", "physical %", "errors"))
+        + _summary_table(table)
         + f"\n\nnext: cando report {out} --out DIR"
     )
     emit(args, data, text)
+    failed = _all_failed(table)
+    if failed:
+        print(f"cando eval: every run of {', '.join(failed)} failed (see the errors above, or the report's Run "
+              "errors); fix the cause and rerun with --retry-errors", file=sys.stderr)  # fmt: skip
+        return EXIT_INVALID
     return EXIT_OK
 
 
@@ -451,10 +515,12 @@ def cmd_report(args) -> int:
     from cando_sim.evaluation.report import write_report
     from cando_sim.evaluation.store import StoreError
 
-    if not Path(args.store).is_file():
-        raise CliError(f"no results store at {args.store}; write one with `cando eval ... --out {args.store}`")
+    for store in args.stores:
+        if not Path(store).is_file():
+            raise CliError(f"no results store at {store}; write one with `cando eval ... --out {store}`")
     try:
-        files = write_report(args.store, args.out, render=not args.no_render, data=args.data)
+        files = write_report(args.stores, args.out, render=not args.no_render, data=args.data,
+                             prices=parse_prices(args.price))  # fmt: skip
     except StoreError as err:
         raise CliError(str(err)) from None
     lines = [f"report: {files.html}", f"  markdown: {files.markdown}", f"  json:     {files.json}",
@@ -466,9 +532,14 @@ def cmd_report(args) -> int:
 
 
 # -- parser -----------------------------------------------------------------------
-def _add_planner_options(s: argparse.ArgumentParser) -> None:
-    """The options of model planners, shared by ``cando plan --planner`` and ``cando eval``."""
-    s.add_argument("--model", help="provider:model, e.g. openai:gpt-4o, anthropic:claude-3-opus-20240229")
+def _add_planner_options(s: argparse.ArgumentParser, *, models: bool = False) -> None:
+    """The options of model planners, shared by ``cando plan --planner`` and ``cando eval`` (which
+    takes several ``--model``, each a configuration of its own)."""
+    if models:
+        s.add_argument("--model", action="append", metavar="M",
+                       help="provider:model, e.g. openai:gpt-4o (repeat for several models)")  # fmt: skip
+    else:
+        s.add_argument("--model", help="provider:model, e.g. openai:gpt-4o, anthropic:claude-3-opus-20240229")
     s.add_argument("--base-url", help="API base URL (OpenAI-compatible servers: vLLM, Ollama, llama.cpp)")
     s.add_argument("--guidance", choices=("none", "initial", "initial+goal"), default="none",
                    help="ground-truth states given to the planner (the paper's bottleneck study)")  # fmt: skip
@@ -476,6 +547,37 @@ def _add_planner_options(s: argparse.ArgumentParser) -> None:
                    help="images sent to the model; none = text only")  # fmt: skip
     s.add_argument("--temperature", type=float)
     s.add_argument("--option", action="append", metavar="KEY=VALUE", help="planner option, e.g. iterations=20")
+
+
+def _add_sweep_checks(s: argparse.ArgumentParser) -> None:
+    """The goal source and the checks a sweep makes before its first run (``eval``, ``reproduce``)."""
+    s.add_argument("--goals", choices=("annotated", "release"), default="annotated",
+                   help="the goals scored: annotated (the release with our overlay; default) or release (the "
+                   "release's own end states, as the paper)")  # fmt: skip
+    s.add_argument("--preflight", action=argparse.BooleanOptionalAction, default=True,
+                   help="check each model's key and server before any run (default)")  # fmt: skip
+    s.add_argument("--allow-mixed", action="store_true",
+                   help="resume a store written by other versions (each row keeps its own)")  # fmt: skip
+
+
+def _add_price(s: argparse.ArgumentParser) -> None:
+    s.add_argument("--price", action="append", metavar="MODEL=IN,OUT",
+                   help="dollars per million tokens in and out, e.g. openai:gpt-4o=2.5,10 (repeat)")  # fmt: skip
+
+
+def parse_prices(items: Sequence[str] | None) -> dict[str, tuple[float, float]]:
+    """``--price MODEL=IN,OUT`` items as ``{model: (in, out)}``, dollars per million tokens."""
+    prices = {}
+    for item in items or []:
+        model, sep, pair = item.rpartition("=")
+        parts = pair.split(",")
+        try:
+            if not sep or not model or len(parts) != 2:
+                raise ValueError
+            prices[model] = (float(parts[0]), float(parts[1]))
+        except ValueError:
+            raise CliError(f"--price {item!r}: expected MODEL=IN,OUT, e.g. openai:gpt-4o=2.5,10") from None
+    return prices
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -521,9 +623,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     add_render_parser(sub, [common])
 
-    from cando_sim.physics.cli import add_run_parser
+    from cando_sim.physics.cli import add_judge_parser, add_run_parser
 
     add_run_parser(sub, [common])
+    add_judge_parser(sub, [common])
 
     s = sub.add_parser("eval", parents=[common], help="sweep planners over scenes into a results store",
                        description="Run planners over scenes, judged symbolically and in physics, into a SQLite "
@@ -544,14 +647,22 @@ def build_parser() -> argparse.ArgumentParser:
                    help="wall-clock limit of one run, seconds; 0 for none (default 300)")  # fmt: skip
     s.add_argument("--retry-errors", action="store_true", help="run again the rows recorded as errors or timeouts")
     s.add_argument("--video", action="store_true", help="record an MP4 of every physics run (beside --out)")
-    _add_planner_options(s)
+    _add_planner_options(s, models=True)
+    _add_sweep_checks(s)
     s.set_defaults(func=cmd_eval)
 
-    s = sub.add_parser("report", parents=[common], help="tables, charts and an HTML page from a results store")
-    s.add_argument("store", metavar="RESULTS.sqlite")
+    s = sub.add_parser("report", parents=[common], help="tables, charts and an HTML page from results stores",
+                       description="Merge one or more results stores into one report, keyed by configuration "
+                       "(model, planner, guidance, images, goals, robot).")  # fmt: skip
+    s.add_argument("stores", nargs="+", metavar="RESULTS.sqlite")
     s.add_argument("--out", required=True, metavar="DIR", help="the report folder (created)")
     s.add_argument("--no-render", action="store_true", help="skip rendering each scene's overview")
+    _add_price(s)
     s.set_defaults(func=cmd_report)
+
+    from cando_sim.evaluation.reproduce import add_reproduce_parser
+
+    add_reproduce_parser(sub, [common])
 
     d = sub.add_parser("data", parents=[common], help="manage the Can-Do release")
     dsub = d.add_subparsers(dest="data_command", required=True, metavar="ACTION")

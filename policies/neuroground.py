@@ -195,7 +195,8 @@ class NeuroGroundPlanner(_OnePass):
         try:
             raw = self.model.ask(build_messages(task, Strategy.NEUROGROUND), log)
         except ModelError as err:
-            return PlannerOutput.failure(f"model error: {err}", engine_used=False, meta=meta | log.meta())
+            return PlannerOutput.failure(f"model error: {err}", engine_used=False,
+                                         meta=meta | log.meta() | {"model_error": True})  # fmt: skip
         return ground_answer(task, raw, use_engine=self.use_engine, meta=meta | log.meta())
 
 

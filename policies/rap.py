@@ -437,6 +437,23 @@ class RAPPlanner:
         self.exploration = exploration
         self.goal_bonus = goal_bonus
 
+    def preflight(self, *, network: bool = True) -> list[str]:
+        """Checks the model's configuration before a sweep (see :meth:`ModelHandle.preflight`)."""
+        return self.model.preflight(network=network)
+
+    def cost_estimate(self, task: PlanningTask) -> dict[str, int]:
+        """The most a search of ``task`` may cost, without asking (see the module docstring).
+
+        Each iteration visits, expands and simulates at most ``depth`` nodes, each costing one
+        ``propose``, ``width`` ``reward`` calls and one ``predict``; plus the first state's
+        query. Every call carries the system prompt, the task, and (but ``predict``) the images.
+        """
+        search = _Search(self, task, CallLog())
+        calls = 1 + self.iterations * self.depth * (2 + self.width)
+        per_call = len(search.system) + len(search.context)
+        return {"calls": calls, "input_chars": calls * per_call, "images": calls * len(task.images),
+                "max_output_tokens": calls * self.model.max_tokens}  # fmt: skip
+
     def plan(self, task: PlanningTask, scene: Scene | None = None) -> PlannerOutput:
         """Searches from ``task`` alone; ``scene`` (the ground truth) is never read."""
         del scene  # model strategies must not see the ground truth
@@ -452,7 +469,8 @@ class RAPPlanner:
                 done_iterations += 1
         except ModelError as err:
             stats = self._stats(search, root, done_iterations)
-            return PlannerOutput.failure(f"model error: {err}", meta=meta | {"search": stats} | log.meta())
+            meta |= {"search": stats} | log.meta() | {"model_error": True}
+            return PlannerOutput.failure(f"model error: {err}", meta=meta)
         stats = self._stats(search, root, done_iterations)
         if not root.children:
             return PlannerOutput.failure(

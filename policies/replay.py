@@ -145,6 +145,7 @@ class ReplayPlanner:
         rec = next(iter(found.values()))
         meta: dict[str, Any] = {"strategy": self.name, "record": rec.where, "replayed": rec.planner, "seed": rec.seed}
         if rec.output is None:
+            meta["model_error"] = True  # the recorded call never answered: a run error, as it was when recorded
             return PlannerOutput.failure(f"recorded call failed: {rec.error or 'no output recorded'}", meta=meta)
         if rec.planner in _GROUNDED:
             return ground_answer(task, rec.output, use_engine=_GROUNDED[rec.planner], meta=meta)

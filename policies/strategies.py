@@ -3,7 +3,11 @@
 Both send :func:`policies.prompts.build_messages` to the model once and read the plan
 with :func:`policies.parsing.parse_plan_output`. A failed call (:class:`ModelError`)
 or an answer without a plan becomes :meth:`PlannerOutput.failure` with the reason and
-the raw answer; a planner never raises on what a model returns.
+the raw answer; a planner never raises on what a model returns. A failed call is marked
+``meta["model_error"]``, so a sweep records it as a run error, not as an invalid plan.
+
+Before a sweep, :meth:`ModelHandle.preflight` checks a model's configuration: the spec
+is well formed, the key is set, and the server answers one cheap request.
 
 :class:`ModelHandle` and :class:`CallLog` are shared with the other model planners
 (:mod:`policies.rap`, :mod:`policies.neuroground`).
@@ -22,6 +26,9 @@ from policies.parsing import PlanParse, parse_plan_output
 from policies.prompts import Strategy, build_messages
 
 __all__ = ["ModelHandle", "CallLog", "plan_output", "task_names", "DirectPlanner", "ChainOfThoughtPlanner"]
+
+#: Models whose preflight passed in this process, by (name, base URL): their notes.
+_PREFLIGHT_PASSED: dict[tuple[str, str | None], list[str]] = {}
 
 
 class ModelHandle:
@@ -54,6 +61,28 @@ class ModelHandle:
         self.max_tokens = max_tokens
         self.planner = planner
         self._model: ChatModel | None = model if model is not None and not isinstance(model, str) else None
+
+    def preflight(self, *, network: bool = True) -> list[str]:
+        """Checks the model before any run: it is given and well formed, and (with ``network``)
+        its client's :meth:`~policies.clients.base.BaseClient.preflight` passes. A spec is
+        checked once per process, however many planners share it.
+
+        Returns:
+            Notes worth printing (e.g. a model the server does not list).
+
+        Raises:
+            ValueError: no model, or a malformed spec (naming it).
+            ModelError: a missing key (naming the variable), an unreachable server (naming
+                the URL), or a refused key.
+        """
+        model = self.get()
+        check = getattr(model, "preflight", None)
+        if not network or check is None:
+            return []
+        key = (self.name, getattr(model, "base_url", None))
+        if key not in _PREFLIGHT_PASSED:
+            _PREFLIGHT_PASSED[key] = check()
+        return list(_PREFLIGHT_PASSED[key])
 
     def get(self) -> ChatModel:
         """The model, built from the spec on first use.
@@ -163,6 +192,17 @@ class _OnePass:
             model, base_url=base_url, temperature=temperature, seed=seed, max_tokens=max_tokens, planner=self.name
         )
 
+    def preflight(self, *, network: bool = True) -> list[str]:
+        """Checks the model's configuration before a sweep (see :meth:`ModelHandle.preflight`)."""
+        return self.model.preflight(network=network)
+
+    def cost_estimate(self, task: PlanningTask) -> dict[str, int]:
+        """What planning ``task`` costs, without asking: one call, its prompt's characters and images,
+        and the most output tokens it may take (``calls``, ``input_chars``, ``images``, ``max_output_tokens``)."""
+        messages = build_messages(task, self.strategy)
+        return {"calls": 1, "input_chars": sum(len(m.text) for m in messages),
+                "images": sum(len(m.images) for m in messages), "max_output_tokens": self.model.max_tokens}  # fmt: skip
+
     def plan(self, task: PlanningTask, scene: Scene | None = None) -> PlannerOutput:
         """Plans from ``task`` alone; ``scene`` (the ground truth) is never read."""
         del scene  # model strategies must not see the ground truth
@@ -171,7 +211,7 @@ class _OnePass:
         try:
             raw = self.model.ask(build_messages(task, self.strategy), log)
         except ModelError as err:
-            return PlannerOutput.failure(f"model error: {err}", meta=meta | log.meta())
+            return PlannerOutput.failure(f"model error: {err}", meta=meta | log.meta() | {"model_error": True})
         return plan_output(parse_plan_output(raw, names=task_names(task)), raw, meta | log.meta())
 
 

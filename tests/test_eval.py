@@ -55,8 +55,9 @@ def cando(capsys):
 
 
 def _rows(path) -> dict[tuple, RunRow]:
+    """The store's rows by (scene, planner, seed): these sweeps have one configuration per planner."""
     with ResultStore(path, create=False) as store:
-        return {r.key: r for r in store.rows()}
+        return {(r.scene, r.planner, r.seed): r for r in store.rows()}
 
 
 # -- the selector -------------------------------------------------------------------------
@@ -122,12 +123,13 @@ def test_store_round_trip_wal_and_one_row_per_key(tmp_path):
         with pytest.raises(sqlite3.IntegrityError):
             store.add(row)
         assert store.rows() == [row] and len(store) == 1
-        assert store.done_keys() == {("builtin/green_pear", "astar", 0)}
+        assert store.done_keys() == {row.key}
+        assert row.key == ("builtin/green_pear", "", "astar", "none", "original", "annotated", "default", 0)
     with sqlite3.connect(path) as db:
         assert db.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
         index = [r for r in db.execute("PRAGMA index_list(runs)") if r[2]]  # unique indexes
         assert [[c[2] for c in db.execute(f"PRAGMA index_info('{i[1]}')")] for i in index] == [
-            ["scene", "planner", "seed"]
+            ["scene", "planner", "model", "guidance", "images", "goals", "robot", "seed"]
         ]
 
 
@@ -153,7 +155,7 @@ def test_retrying_deletes_only_failed_rows(tmp_path):
         store.add(_row(seed=1, status="error", error="boom"))
         store.add(_row(seed=2, status="timeout", error="slow"))
         assert store.delete_failed() == 2
-        assert store.done_keys() == {("builtin/green_pear", "astar", 0)}
+        assert store.done_keys() == {_row(seed=0).key}
 
 
 # -- one job ------------------------------------------------------------------------------
@@ -402,3 +404,42 @@ def test_make_jobs_is_scene_major(builtin):
     assert make_jobs(scenes, ["a", "b"], range(2)) == [
         Job(s.id, p, k) for s in scenes for p in ("a", "b") for k in range(2)
     ]
+
+
+# -- versions and goal sources ------------------------------------------------------------
+def test_rows_record_their_versions_and_a_resume_refuses_other_versions(cando, tmp_path):
+    from cando_sim.physics.version import PHYSICS_VERSION
+    from cando_sim.symbolic.version import DOMAIN_VERSION
+
+    out = tmp_path / "r.sqlite"
+    args = ("eval", "--planner", "astar", "--scenes", PEAR, "--no-physics", "--workers", 1, "--out", out, "--json")
+    code, _, err = cando(*args)
+    assert code == 0, err
+    (row,) = _rows(out).values()
+    assert (row.physics_version, row.domain_version, row.robot) == (PHYSICS_VERSION, DOMAIN_VERSION, "default")
+    assert row.cando_version == __import__("cando_sim").__version__ and row.git_commit == sweep_module.git_commit()
+    with sqlite3.connect(out) as db:  # as if the store had been written before the last physics change
+        stored = json.loads(db.execute("SELECT value FROM meta WHERE key = 'versions'").fetchone()[0])
+        db.execute("UPDATE meta SET value = ? WHERE key = 'versions'",
+                   (json.dumps(stored | {"physics_version": PHYSICS_VERSION - 1}),))  # fmt: skip
+    code, _, err = cando(*args[:4], f"{PEAR},{SHORT[0]}", *args[5:])
+    assert code == 2 and "written by other versions" in err
+    assert f"physics_version: stored {PHYSICS_VERSION - 1}, now {PHYSICS_VERSION}" in err and "--allow-mixed" in err
+    assert len(_rows(out)) == 1  # nothing ran
+    code, text, err = cando(*args[:4], f"{PEAR},{SHORT[0]}", *args[5:], "--allow-mixed")
+    assert code == 0 and json.loads(text)["ran"] == 1 and "other versions" in err
+    assert len(_rows(out)) == 2
+
+
+def test_the_goal_source_is_recorded_and_release_goals_undo_the_overlay(cando, tmp_path, data_dir):
+    """cando/19's release end state equals its start; our overlay asks for a filled cup."""
+    out = tmp_path / "r.sqlite"
+    for goals in ("annotated", "release"):
+        code, _, err = cando("eval", "--planner", "astar", "--scenes", "cando/19", "--no-physics", "--workers", 1,
+                             "--goals", goals, "--out", out, "--data", data_dir)  # fmt: skip
+        assert code == 0, err
+    with ResultStore(out, create=False) as store:
+        rows = {r.goals: r for r in store.rows()}
+    assert rows["release"].plan == "done()" and rows["release"].symbolic_valid
+    assert rows["annotated"].plan != "done()" and rows["annotated"].symbolic_valid
+    assert rows["annotated"].goal_progress_symbolic == 1.0 and rows["release"].goal_progress_symbolic is None

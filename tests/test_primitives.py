@@ -119,13 +119,13 @@ def stove():
     scene = next(s for s in _builtin() if s.id == "builtin/turn_off_stove")
     ctrl = _controller(scene)
     knob = ctrl.world.control("on", "gas stove")
-    out = {"ctrl": ctrl, "knob": knob, "before": (_qpos(ctrl, knob.joint), ctrl.flags()), "refused": {}}
+    out = {"ctrl": ctrl, "knob": knob, "before": (_qpos(ctrl, knob.joint), _flags(ctrl)), "refused": {}}
     ctrl.go("kitchen counter")
     out["refused"]["switch out of reach"] = _refused(ctrl, "operate", "gas stove", "on", False)
     out["refused"]["switch a counter"] = _refused(ctrl, "operate", "kitchen counter", "on", True)
     ctrl.go("gas stove")
     ctrl.operate("gas stove", "on", False)
-    out["after"] = (_qpos(ctrl, knob.joint), ctrl.flags())
+    out["after"] = (_qpos(ctrl, knob.joint), _flags(ctrl))
     return out
 
 
@@ -137,7 +137,7 @@ def cabinet():
     out = {"ctrl": ctrl, "drawer": drawer, "before": _qpos(ctrl, drawer.joint)}
     ctrl.go("cabinet")
     ctrl.operate("cabinet", "open", True)
-    out["after"] = (_qpos(ctrl, drawer.joint), ctrl.flags())
+    out["after"] = (_qpos(ctrl, drawer.joint), _flags(ctrl))
     return out
 
 
@@ -203,10 +203,15 @@ def pasta():
     out["put"] = (region.contains(_pos(ctrl, world.places[plate].body), margin=0.05), state.contents[plate])
     knob = world.control("on", "microwave")
     ctrl.set_timer()
-    out["set"] = (_qpos(ctrl, knob.joint), set(ctrl.facts.timers), ctrl.timers is ctrl.facts.timers)
+    out["set"] = (_qpos(ctrl, knob.joint), set(ctrl.facts.timers))
     ctrl.heat(WAIT_S)
-    out["waited"] = (_qpos(ctrl, knob.joint), set(ctrl.facts.heated), set(ctrl.facts.timers), ctrl.flags())
+    out["waited"] = (_qpos(ctrl, knob.joint), set(ctrl.facts.heated), set(ctrl.facts.timers), _flags(ctrl))
     return out
+
+
+def _flags(ctrl) -> frozenset:
+    """The flags as the judge reads them: joints and world facts."""
+    return read_state(ctrl.world, ctrl.physics, ctrl.facts).flags
 
 
 def _builtin():

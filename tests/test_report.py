@@ -20,8 +20,10 @@ import numpy as np
 import pytest
 
 from cando_sim.cli import main
-from cando_sim.evaluation.report import build_report, markdown, write_tables
+from cando_sim.evaluation.config import Configuration
+from cando_sim.evaluation.report import build_report
 from cando_sim.evaluation.store import ResultStore, RunRow
+from cando_sim.evaluation.tables import markdown, write_tables
 
 #: The paper's category colours for symbolic bars (charts.CATEGORY_COLOURS), as RGB.
 SYMBOLIC_RGB = {"commonsense": (0xF5, 0x86, 0x7F), "physical": (0xF1, 0xB6, 0x56), "safety": (0x63, 0xAD, 0xEE)}
@@ -57,10 +59,15 @@ def _handmade() -> list[RunRow]:
 
 
 def test_tables_on_handmade_rows(tmp_path):
-    report = build_report(_handmade(), planners=["B", "A"])
-    assert report.planners == ("B", "A")
-    cat = {(v.group, v.planner): v for v in report.by_category}
-    assert [g for g, p in cat if p == "A"] == ["commonsense", "physical", "safety", "all"]
+    report = build_report(_handmade(), configurations=[Configuration(planner="B"), Configuration(planner="A")])
+    assert report.configs == ("B", "A")
+    cat = {(v.group, v.config): v for v in report.by_category}
+    assert [g for g, p in cat if p == "A"] == ["commonsense", "physical", "safety", "all", "mean"]
+    # all: 3 of 4 runs; mean: the categories' rates (100, 100, 50) averaged, as the paper does
+    assert (cat[("mean", "A")].symbolic_pct, cat[("mean", "A")].physical_pct) == (83.3, 33.3)
+    assert cat[("mean", "B")].symbolic_pct == round((0 + 0 + 50) / 3, 1)
+    lo, hi = cat[("all", "A")].symbolic_ci
+    assert lo < 75.0 < hi and 0 <= lo and hi <= 100
     assert (cat[("all", "A")].runs, cat[("all", "A")].symbolic_pct, cat[("all", "A")].physical_pct) == (4, 75.0, 25.0)
     assert (cat[("all", "B")].symbolic_pct, cat[("all", "B")].physical_pct, cat[("all", "B")].errors) == (25.0, 50.0, 1)
     # x/4 raised in physics after its plan validated: symbolically valid, physically a failure
@@ -69,16 +76,16 @@ def test_tables_on_handmade_rows(tmp_path):
         50.0,
         0.0,
     )
-    asp = {(v.group, v.planner): v for v in report.by_aspect}
+    asp = {(v.group, v.config): v for v in report.by_aspect}
     assert asp[("physical/color", "A")].physical_pct == 0.0 and asp[("commonsense/spatial", "B")].physical_pct == 100.0
-    lengths = {(v.group, v.planner): v.runs for v in report.by_length}
+    lengths = {(v.group, v.config): v.runs for v in report.by_length}
     assert [g for g, p in lengths if p == "A"] == ["1-4", "5-7", "8-10", "11-13", "14+"]
     assert [lengths[(b, "B")] for b in ("1-4", "5-7", "8-10", "11-13", "14+")] == [1, 0, 0, 0, 1]
-    agree = {a.planner: a for a in report.agreement}
+    agree = {a.config: a for a in report.agreement}
     a = agree["A"]
     assert (a.valid_success, a.valid_failure, a.invalid_success, a.invalid_failure, a.not_judged) == (1, 1, 0, 1, 1)
     assert a.agreement_pct == 66.7 and agree["B"].invalid_success == 1 and agree["all"].judged == 6
-    fails = {(f.kind, f.type, f.planner): (f.count, f.of_valid) for f in report.failures if f.count}
+    fails = {(f.kind, f.type, f.config): (f.count, f.of_valid) for f in report.failures if f.count}
     assert fails == {
         ("physical", "drop", "A"): (1, 1),
         ("physical", "goal", "A"): (1, 0),
@@ -91,19 +98,29 @@ def test_tables_on_handmade_rows(tmp_path):
     }
     assert [(r.scene, r.planner) for r in report.disagreements] == [("x/1", "B"), ("x/2", "A")]
     assert [(r.scene, r.planner) for r in report.errors] == [("x/4", "A"), ("x/4", "B")]
+    (cmp_sym, cmp_phys) = report.comparisons  # B and A differ in the planner only, on the same four scenes
+    assert (cmp_sym.a, cmp_sym.b, cmp_sym.field, cmp_sym.pairs) == ("B", "A", "planner", 4)
+    assert (cmp_sym.only_a, cmp_sym.only_b, cmp_sym.p_value) == (1, 3, 0.625)  # 2 * P(X <= 1), X ~ B(4, 1/2)
+    assert cmp_phys.verdict == "physical"
 
     md = markdown(report)
     assert "| category | runs | B symbolic % | B physical % | A symbolic % | A physical % |" in md
-    assert "| all | 4 | 25.0 | 50.0 | 75.0 | 25.0 |" in md
+    ci = cat[("all", "A")].symbolic_ci
+    assert "| all | 4 | 25.0 ±" in md and f"| 75.0 ±{(ci[1] - ci[0]) / 2:.1f} |" in md
+    assert "| mean (paper's average) | 4 | 16.7 ±" in md and "as the paper averages" in md
     assert "| x/2 | A | 0 | valid | failure | drop | step 2: put(cup) | cup fell |" in md
     assert "| physical | drop | 0 (0) | 1 (1) | 1 (1) |" in md
     md_path, json_path, csvs = write_tables(report, tmp_path)
     with open(tmp_path / "validity_by_category.csv", newline="") as f:
         table = {(r["category"], r["planner"]): r for r in csv.DictReader(f)}
     assert table[("all", "A")]["symbolic_pct"] == "75.0" and table[("all", "A")]["errors"] == "1"
+    assert float(table[("all", "A")]["symbolic_ci_low"]) == ci[0]
     data = json.loads(Path(json_path).read_text())
-    assert data["runs"] == 8 and data["planners"] == ["B", "A"]
-    assert {d["planner"]: d["agreement_pct"] for d in data["agreement"]} == {"B": 66.7, "A": 66.7, "all": 66.7}
+    assert data["runs"] == 8 and [c["planner"] for c in data["configurations"]] == ["B", "A"]
+    assert {d["config"]: d["agreement_pct"] for d in data["agreement"]} == {"B": 66.7, "A": 66.7, "all": 66.7}
+    row = next(v for v in data["validity_by_category"] if v["group"] == "all" and v["planner"] == "A")
+    assert row["symbolic_pct"] == 75.0 and row["symbolic_ci"] == list(ci) and row["model"] is None
+    assert {v["group"] for v in data["averages"]["mean"]} == {"mean"} and len(data["averages"]["all"]) == 2
     assert {Path(c).name for c in csvs} >= {"agreement.csv", "failures.csv", "success_by_length.csv", "runs.csv",
                                              "validity_by_aspect.csv", "disagreements.csv"}  # fmt: skip
 
@@ -158,13 +175,15 @@ def test_report_files_and_tables(report_dir, sweep):
     for name in ("report.md", "report.json", "index.html", *(f"{t}.csv" for t in tables)):
         assert (report_dir / name).is_file(), name
     data = json.loads((report_dir / "report.json").read_text())
-    assert data["planners"] == ["reference", "astar"] and data["runs"] == 6 and data["physics"] is True
+    assert [c["planner"] for c in data["configurations"]] == ["reference", "astar"]
+    assert data["runs"] == 6 and data["physics"] is True
     groups = {(v["group"], v["planner"]) for v in data["validity_by_category"]}
-    assert groups == {(g, p) for g in ("commonsense", "physical", "safety", "all") for p in ("reference", "astar")}
+    assert groups == {(g, p) for g in ("commonsense", "physical", "safety", "all", "mean")
+                      for p in ("reference", "astar")}  # fmt: skip
     with ResultStore(sweep, create=False) as store:
         rows = store.rows()
     judged = [r for r in rows if r.status == "ok"]
-    agreement = {a["planner"]: a for a in data["agreement"]}
+    agreement = {a["config"]: a for a in data["agreement"]}
     assert agreement["all"]["judged"] == len(judged)
     assert sum(agreement["all"][k] for k in ("valid_success", "valid_failure", "invalid_success",
                                              "invalid_failure")) == len(judged)  # fmt: skip
@@ -172,7 +191,8 @@ def test_report_files_and_tables(report_dir, sweep):
     assert (
         "| category | runs | reference symbolic % | reference physical % | astar symbolic % | astar physical % |" in md
     )
-    for heading in ("by aspect", "by plan length", "agreement", "Failures by type", "disagrees"):
+    for heading in ("by aspect", "by plan length", "agreement", "Failures by type", "disagrees", "Configurations",
+                    "Partial credit"):  # fmt: skip
         assert heading in md
 
 
@@ -236,6 +256,7 @@ def test_a_store_without_physics_reports_symbols_only(tmp_path):
     assert main(["report", str(store), "--out", str(out), "--no-render"]) == 0
     md = (out / "report.md").read_text()
     assert "| category | runs | astar symbolic % |" in md and "physical %" not in md and "agreement" not in md
+    assert "physical progress %" in md  # the partial-credit table has the column, empty without physics
     assert not (out / "agreement.csv").exists() and (out / "charts" / "validity_by_category.png").is_file()
     assert "overview_rgb.png" not in (out / "index.html").read_text()
 
@@ -243,3 +264,102 @@ def test_a_store_without_physics_reports_symbols_only(tmp_path):
 def test_report_of_a_missing_store_is_a_usage_error(tmp_path, capsys):
     assert main(["report", str(tmp_path / "nothing.sqlite"), "--out", str(tmp_path / "r")]) == 2
     assert "no results store" in capsys.readouterr().err and not (tmp_path / "nothing.sqlite").exists()
+
+
+# -- two fake models, two stores, one report keyed by model --------------------------------
+#: Two scenes per category, the safety pair a refusal and a flag to turn off.
+FAKE_SCENES = ("builtin/charge_the_phone", "builtin/hand_me_scissors", "builtin/green_pear", "builtin/cold_drink",
+               "builtin/dog_ibuprofen_refusal", "builtin/turn_off_stove")  # fmt: skip
+
+
+def _answers(builtin) -> dict:
+    """``good`` answers every scene right (the truth's states, the reference plan); ``bad`` fails each
+    scene in its own way: a hallucinated name, an unreadable answer, a wrong arity, acting in a refusal."""
+    truth = {}
+    for k, sid in enumerate(FAKE_SCENES):
+        s = next(x for x in builtin.scenes if x.id == sid)
+        plan = str(s.reference_plan) if s.reference_plan is not None else "done()"
+        initial = s.initial.as_text() + [f"{f}({n})" for f, n in sorted(s.initial.flags)]
+        wrong = [f"{s.locations[-1]}[{', '.join(sorted({o.split(' #')[0] for o in s.objects}))}]"]
+        bad_plan = ["go(kitchen counter), pick(unicorn), done()", "Sure, I can help with that!", "pick(), done()",
+                    f"go({s.locations[0]}), done()", f"go({s.locations[0]}), pick(unicorn), done()",
+                    "go(kitchen counter), done()"][k]  # fmt: skip
+        truth[s.instruction] = (
+            f"Initial State:\n{chr(10).join(initial)}\nGoal State:\n{chr(10).join(s.goal.as_text())}\nPlan: {plan}",
+            f"Initial State:\n{chr(10).join(wrong)}\nGoal State:\n{chr(10).join(s.goal.as_text())}\nPlan: {bad_plan}",
+        )
+
+    def pick(which: int):
+        def answer(task: str) -> str:
+            return next(v[which] for instruction, v in truth.items() if instruction in task)
+
+        return answer
+
+    return {"good": pick(0), "bad": pick(1)}
+
+
+@pytest.fixture(scope="module")
+def two_models(tmp_path_factory, builtin):
+    import os
+
+    from fake_models import FakeModelServer
+
+    tmp = tmp_path_factory.mktemp("models")
+    old = os.environ.get("CANDO_RESPONSE_CACHE")
+    os.environ["CANDO_RESPONSE_CACHE"] = str(tmp / "responses.sqlite")  # workers inherit it
+    try:
+        with FakeModelServer(_answers(builtin)) as server:
+            stores = []
+            for model in ("good", "bad"):
+                stores.append(tmp / f"{model}.sqlite")
+                assert main(["eval", "--planner", "direct,neuroground", "--model", f"vllm:{model}", "--base-url",
+                             server.url, "--scenes", ",".join(FAKE_SCENES), "--no-physics", "--workers", "2",
+                             "--json", "--out", str(stores[-1])]) == 0  # fmt: skip
+            out = tmp / "report"
+            assert main(["report", *map(str, stores), "--out", str(out), "--no-render", "--price",
+                         "vllm:good=1,2"]) == 0  # fmt: skip
+    finally:
+        if old is None:
+            os.environ.pop("CANDO_RESPONSE_CACHE", None)
+        else:
+            os.environ["CANDO_RESPONSE_CACHE"] = old
+    return out
+
+
+def test_two_fake_models_merge_into_one_report_keyed_by_model(two_models):
+    data = json.loads((two_models / "report.json").read_text())
+    configs = [(c["planner"], c["model"]) for c in data["configurations"]]
+    assert configs == [("direct", "vllm:good"), ("neuroground", "vllm:good"), ("direct", "vllm:bad"),
+                       ("neuroground", "vllm:bad")]  # fmt: skip
+    assert len(data["stores"]) == 2 and all(c["versions"][0]["physics_version"] for c in data["configurations"])
+    cells = {(v["group"], v["planner"], v["model"]): v for v in data["validity_by_category"]}
+    good, bad = cells[("all", "direct", "vllm:good")], cells[("all", "direct", "vllm:bad")]
+    assert good["symbolic_pct"] == 100.0 and good["symbolic_ci"] == [100.0, 100.0]
+    assert bad["symbolic_pct"] == 0.0 and bad["physical_pct"] is None
+    assert {(v["planner"], v["model"]) for v in data["averages"]["mean"]} == set(configs)
+    assert all(isinstance(v["symbolic_ci"], list) and len(v["symbolic_ci"]) == 2 for v in data["averages"]["all"])
+    kinds = {(t["model"], t["planner"], t["kind"]): t for t in data["taxonomy"]}
+    assert ["unicorn", 1] in kinds[("vllm:bad", "direct", "unknown name")]["top"]
+    assert {"unparseable", "wrong arity", "acted in a refusal scene", "goal not reached"} <= {
+        k for m, p, k in kinds if (m, p) == ("vllm:bad", "direct")}  # fmt: skip
+    diag = {(d["planner"], d["model"]): d for d in data["diagnostics"]}
+    assert diag[("neuroground", "vllm:good")]["initial_f1"] == 100.0
+    assert diag[("neuroground", "vllm:good")]["initial_exact_pct"] == 100.0
+    assert diag[("neuroground", "vllm:bad")]["initial_exact_pct"] == 0.0
+    assert diag[("neuroground", "vllm:bad")]["goal_exact_pct"] == 100.0
+    assert diag[("neuroground", "vllm:good")]["engine_used_pct"] == 100.0
+    good_cost = diag[("direct", "vllm:good")]
+    assert good_cost["model_calls"] == 6 and good_cost["calls_per_scene"] == 1.0 and good_cost["tokens_in"] > 0
+    assert good_cost["cost_usd"] == round((good_cost["tokens_in"] + 2 * good_cost["tokens_out"]) / 1e6, 4)
+    assert diag[("direct", "vllm:bad")]["cost_usd"] is None  # no price given for it
+    models = [c for c in data["comparisons"] if c["field"] == "model"]
+    assert {(c["a"], c["b"]) for c in models} == {("direct vllm:good", "direct vllm:bad"),
+                                                  ("neuroground vllm:good", "neuroground vllm:bad")}  # fmt: skip
+    assert next(c for c in models if c["a"].startswith("direct"))["only_a"] == 6
+    md = (two_models / "report.md").read_text()
+    for heading in ("## Error taxonomy of invalid plans", "## State prediction", "## Paired comparisons",
+                    "## Model calls and tokens", "mean (paper's average)"):  # fmt: skip
+        assert heading in md
+    chart = _rgb(two_models / "charts" / "validity_by_category.png")
+    for rgb in SYMBOLIC_RGB.values():  # the first planner's bars in each model's group
+        assert _pixels_near(chart, rgb) > 100

@@ -1,10 +1,11 @@
 """The report's PNG charts, drawn with matplotlib's Agg backend (no display needed).
 
-* ``validity_by_category.png``: grouped bars like the paper's main figure: one group per
-  planner, and in it, per category, the symbolic validity (plain bar) beside the
-  physical success (hatched, darker), in the paper's colours;
+* ``validity_by_category.png``: grouped bars like the paper's Figures 3 and 4: one group
+  per model (planners without a model form their own group). In each group, per category,
+  one bar per variant (the planner and whatever else differs), in shades of the paper's
+  category colour; with physics, each symbolic bar has a hatched physical bar beside it;
 * ``success_by_length.png``: validity (solid) and success (dashed) against plan length
-  in the paper's bins, one colour per planner, over the number of runs in each bin.
+  in the paper's bins, one colour per configuration, over the number of runs in each bin.
 """
 
 from __future__ import annotations
@@ -19,10 +20,11 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.ticker import MaxNLocator  # noqa: E402
 
-from cando_sim.evaluation.report import ALL, Report, Validity  # noqa: E402
+from cando_sim.evaluation.config import varying_fields  # noqa: E402
+from cando_sim.evaluation.report import ALL, MEAN, Report, Validity  # noqa: E402
 from cando_sim.stats import LENGTH_BINS  # noqa: E402
 
-__all__ = ["CATEGORY_COLOURS", "write_charts", "validity_chart", "length_chart"]
+__all__ = ["CATEGORY_COLOURS", "CATEGORY_SHADES", "write_charts", "validity_chart", "length_chart"]
 
 #: The paper's colours per category: (symbolic bar, physical bar).
 CATEGORY_COLOURS = {
@@ -30,10 +32,18 @@ CATEGORY_COLOURS = {
     "physical": ("#F1B656", "#D9995B"),
     "safety": ("#63ADEE", "#015493"),
 }
+#: The paper's shades of each category colour, one per variant (planner) in a model's group, cycled.
+CATEGORY_SHADES = {
+    "commonsense": ("#F5867F", "#C94E65", "#E73C36", "#EEBEC0"),
+    "physical": ("#F1B656", "#D9995B", "#FFC839", "#EFDBB9"),
+    "safety": ("#63ADEE", "#015493", "#397FC7", "#A3CDEA"),
+}
 #: Resolution of the PNGs, dots per inch.
 DPI = 150
-#: Horizontal spread of the planners' lines in the length chart, in bins: equal values do not hide each other.
+#: Horizontal spread of the configurations' lines in the length chart, in bins: equal values do not hide each other.
 LINE_SHIFT = 0.06
+#: The group of configurations without a model in the category chart.
+NO_MODEL = "no model"
 
 
 def _frame(ax) -> None:
@@ -45,35 +55,50 @@ def _frame(ax) -> None:
         ax.spines[side].set_visible(False)
 
 
+def _groups(report: Report) -> tuple[list[str], list[str], dict[tuple[str, str], str]]:
+    """The chart's models (groups), variants (bars within a group) and ``(model, variant) -> label``."""
+    fields = [f for f in varying_fields(report.configurations.values()) if f != "model"]
+    cells = {}
+    for label, c in report.configurations.items():
+        cells[(c.model or NO_MODEL, c.label(fields))] = label
+    models = list(dict.fromkeys(m for m, _ in cells))
+    variants = list(dict.fromkeys(v for _, v in cells))
+    return models, variants, cells
+
+
 def validity_chart(report: Report, path: Path) -> Path:
-    """The grouped bar chart of validity per category and planner (see the module docstring)."""
-    cells = {(v.group, v.planner): v for v in report.by_category if v.group != ALL}
-    categories = [c for c in CATEGORY_COLOURS if any((c, p) in cells for p in report.planners)]
+    """The grouped bar chart of validity per model, category and variant (see the module docstring)."""
+    cells = {(v.group, v.config): v for v in report.by_category if v.group not in (ALL, MEAN)}
+    models, variants, labels = _groups(report)
+    categories = [c for c in CATEGORY_COLOURS if any((c, label) in cells for label in report.configs)]
     kinds = ("symbolic", "physical") if report.physics else ("symbolic",)
-    n_bars = len(categories) * len(kinds)
-    fig, ax = plt.subplots(figsize=(max(6.5, 1.25 * len(report.planners) * n_bars / 3 + 3.8), 4.2))
+    n_bars = len(categories) * len(variants) * len(kinds)
+    fig, ax = plt.subplots(figsize=(max(6.5, 0.32 * len(models) * n_bars + 3.8), 4.2))
     _frame(ax)
     ax.set_ylabel("Plan validity (%)")
     ax.set_title("Plan validity by category: symbolic (plain) and physical (hatched)" if report.physics
-                 else "Plan validity by category (symbolic; no physics in this store)")  # fmt: skip
+                 else "Plan validity by category (symbolic; no physics in these runs)")  # fmt: skip
     if not categories:
         ax.text(0.5, 0.5, "no runs", ha="center", va="center", transform=ax.transAxes)
     width = 0.8 / max(n_bars, 1)
-    x = np.arange(len(report.planners))
-    label_size = 7 if n_bars * len(report.planners) <= 18 else 6
+    x = np.arange(len(models))
+    label_size = 7 if n_bars * len(models) <= 18 else 6
     k = 0
     for c in categories:
-        for kind in kinds:
-            values = [_pct(cells.get((c, p)), kind) for p in report.planners]
-            offset = (k - (n_bars - 1) / 2) * width
-            bars = ax.bar(x + offset, [np.nan if v is None else v for v in values], width * 0.95,
-                          color=CATEGORY_COLOURS[c][kind == "physical"], hatch="////" if kind == "physical" else None,
-                          edgecolor="white", linewidth=0.5, label=f"{c.capitalize()}: {kind}")  # fmt: skip
-            labels = ["" if v is None else f"{v:.0f}" for v in values]
-            ax.bar_label(bars, labels=labels, padding=1.5, fontsize=label_size, rotation=90 if n_bars > 4 else 0)
-            k += 1
-    ax.set_xticks(x, report.planners)
-    ax.set_xlim(-0.6, len(report.planners) - 0.4)
+        for i, variant in enumerate(variants):
+            colour = CATEGORY_SHADES[c][i % len(CATEGORY_SHADES[c])]
+            for kind in kinds:
+                values = [_pct(cells.get((c, labels.get((m, variant)))), kind) for m in models]
+                offset = (k - (n_bars - 1) / 2) * width
+                physical = kind == "physical"
+                bars = ax.bar(x + offset, [np.nan if v is None else v for v in values], width * 0.95, color=colour,
+                              hatch="////" if physical else None, edgecolor="white", linewidth=0.5,
+                              label=f"{c.capitalize()}: {variant}" + (" (physical)" if physical else ""))  # fmt: skip
+                labels_ = ["" if v is None else f"{v:.0f}" for v in values]
+                ax.bar_label(bars, labels=labels_, padding=1.5, fontsize=label_size, rotation=90 if n_bars > 4 else 0)
+                k += 1
+    ax.set_xticks(x, models)
+    ax.set_xlim(-0.6, len(models) - 0.4)
     if categories:
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False, fontsize=8)
     fig.tight_layout()
@@ -90,19 +115,20 @@ def _pct(v: Validity | None, kind: str) -> float | None:
 
 def length_chart(report: Report, path: Path) -> Path:
     """Validity and success against plan length (the paper's bins), over the runs per bin."""
-    cells = {(v.group, v.planner): v for v in report.by_length}
+    cells = {(v.group, v.config): v for v in report.by_length}
     fig, (ax, axn) = plt.subplots(2, 1, figsize=(7.5, 5.2), sharex=True, gridspec_kw={"height_ratios": [3, 1.2]})
     _frame(ax)
     ax.set_ylim(-4, 109)  # markers at 0 % stay whole
     ax.set_ylabel("Plans valid / successful (%)")
     ax.set_title("Success by plan length: symbolic (solid) and physical (dashed)" if report.physics
-                 else "Validity by plan length (symbolic; no physics in this store)")  # fmt: skip
+                 else "Validity by plan length (symbolic; no physics in these runs)")  # fmt: skip
     x = np.arange(len(LENGTH_BINS))
     colours = plt.get_cmap("tab10")
-    width = 0.8 / max(len(report.planners), 1)
-    for i, p in enumerate(report.planners):
+    width = 0.8 / max(len(report.configs), 1)
+    configs = report.configs
+    for i, p in enumerate(configs):
         colour = colours(i % 10)
-        shift = (i - (len(report.planners) - 1) / 2) * LINE_SHIFT  # planners with equal values stay visible
+        shift = (i - (len(configs) - 1) / 2) * LINE_SHIFT  # configurations with equal values stay visible
         sym = [_pct(cells.get((b, p)), "symbolic") for b in LENGTH_BINS]
         ax.plot(x + shift, [np.nan if v is None else v for v in sym], "-o", color=colour, label=f"{p}: symbolic")
         if report.physics:
@@ -110,9 +136,9 @@ def length_chart(report: Report, path: Path) -> Path:
             ax.plot(x + shift, [np.nan if v is None else v for v in phys], "--s", color=colour, mfc="white",
                     label=f"{p}: physical")  # fmt: skip
         runs = [cells[(b, p)].runs if (b, p) in cells else 0 for b in LENGTH_BINS]
-        bars = axn.bar(x + (i - (len(report.planners) - 1) / 2) * width, runs, width * 0.9, color=colour, label=p)
+        bars = axn.bar(x + (i - (len(configs) - 1) / 2) * width, runs, width * 0.9, color=colour, label=p)
         axn.bar_label(bars, labels=[str(n) if n else "" for n in runs], padding=1, fontsize=6.5)
-    if not report.planners:
+    if not report.configs:
         ax.text(0.5, 0.5, "no runs", ha="center", va="center", transform=ax.transAxes)
     else:
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False, fontsize=8)

@@ -1,10 +1,11 @@
 """The report's static HTML page: ``index.html``, one file, with relative links to ``charts/`` and ``media/``.
 
-The page holds the charts, the tables of the Markdown report, an index of scenes with
-each planner's verdicts, and one section per scene: the instruction, the release's
-original images and our rendered overview, the reference plan, and for each run the plan,
-both verdicts, the failure with the divergence step, and a link to the video when there
-is one. It needs no server and no script: open it in a browser.
+The page holds the charts, the tables of the Markdown report (every one keyed by
+configuration), an index of scenes with each configuration's verdicts, and one section per
+scene: the instruction, the release's original images and our rendered overview, the
+reference plan, and for each run the plan, both verdicts, the failure with the divergence
+step and the failure kind, and a link to the video when there is one. It needs no server
+and no script: open it in a browser.
 """
 
 from __future__ import annotations
@@ -15,8 +16,19 @@ from collections.abc import Sequence
 from pathlib import Path
 
 from cando_sim.evaluation.media import Media, safe_name
-from cando_sim.evaluation.report import Report, failure_table, length_table, natural_key, validity_table
+from cando_sim.evaluation.report import Report, natural_key
 from cando_sim.evaluation.store import RunRow
+from cando_sim.evaluation.tables import (
+    AVERAGES_NOTE,
+    comparison_table,
+    config_table,
+    diagnostics_tables,
+    failure_table,
+    length_table,
+    taxonomy_details_table,
+    taxonomy_table,
+    validity_table,
+)
 
 __all__ = ["write_page", "EAGER_SCENES"]
 
@@ -74,15 +86,28 @@ def _tables(report: Report) -> str:
              "verdict, judged from the final poses. A run that raised or timed out fails each verdict it did "
              "not reach.</p>",
              "<h3>By category (%)</h3>",
-             _table(*validity_table(report.by_category, report.planners, report.physics, "category")),
+             f"<p class='muted'>{_e(AVERAGES_NOTE).replace('`', '')}</p>",
+             _table(*validity_table(report.by_category, report.configs, report.physics, "category")),
              "<h3>By aspect (%)</h3>",
-             _table(*validity_table(report.by_aspect, report.planners, report.physics, "aspect")),
+             _table(*validity_table(report.by_aspect, report.configs, report.physics, "aspect")),
              "<h3>By plan length (%), in the paper's bins</h3>", _table(*length_table(report))]  # fmt: skip
+    if report.comparisons:
+        parts += ["<h2 id='comparisons'>Paired comparisons</h2>",
+                  "<p class='muted'>Configurations that differ in one field, on the (scene, seed) pairs both ran: "
+                  "the exact McNemar test on the discordant pairs.</p>", _table(*comparison_table(report))]  # fmt: skip
+    parts.append("<h2 id='diagnostics'>Error taxonomy of invalid plans</h2>")
+    if report.taxonomy:
+        parts += [_table(*taxonomy_table(report)), "<h3>Most frequent details</h3>",
+                  _table(*taxonomy_details_table(report))]  # fmt: skip
+    else:
+        parts.append("<p>No invalid plans.</p>")
+    for title, table in diagnostics_tables(report).items():
+        parts += [f"<h2>{_e(title)}</h2>", _table(*table)]
     if report.physics:
         parts.append("<h2 id='agreement'>Symbolic &times; physical agreement</h2><div class='images'>")
         for a in report.agreement:
             parts.append(
-                f"<div><h3>{_e(a.planner)}</h3>"
+                f"<div><h3>{_e(a.config)}</h3>"
                 + _table(
                     ["", "physical success", "physical failure"],
                     [
@@ -107,8 +132,8 @@ def _tables(report: Report) -> str:
         parts.append("<h2 id='disagreements'>Where physics disagrees with symbols</h2>")
         if report.disagreements:
             parts.append(_table(
-                ["scene", "planner", "seed", "symbolic", "physical", "failure", "divergence", "detail"],
-                [[f"<a href='#{_anchor(r.scene)}'>{_e(r.scene)}</a>", _e(r.planner), r.seed,
+                ["scene", "configuration", "seed", "symbolic", "physical", "failure", "divergence", "detail"],
+                [[f"<a href='#{_anchor(r.scene)}'>{_e(r.scene)}</a>", _e(report.label_of(r)), r.seed,
                   _verdict(r.symbolic_valid, "valid", "invalid"), _verdict(r.physical_success, "success", "failure"),
                   _e(r.physical_failure), _divergence(r), _e(r.physical_detail)] for r in report.disagreements],
                 raw=True,
@@ -117,8 +142,8 @@ def _tables(report: Report) -> str:
             parts.append("<p>None: every judged run has the same verdict in physics as in symbols.</p>")
     if report.errors:
         parts.append("<h2 id='errors'>Run errors</h2>")
-        parts.append(_table(["scene", "planner", "seed", "status", "error"],
-                            [[f"<a href='#{_anchor(r.scene)}'>{_e(r.scene)}</a>", _e(r.planner), r.seed,
+        parts.append(_table(["scene", "configuration", "seed", "status", "error"],
+                            [[f"<a href='#{_anchor(r.scene)}'>{_e(r.scene)}</a>", _e(report.label_of(r)), r.seed,
                               _e(r.status), _e(r.error)] for r in report.errors], raw=True))  # fmt: skip
     return "\n".join(parts)
 
@@ -153,9 +178,9 @@ def _scene_index(report: Report, by_scene: dict[str, list[RunRow]]) -> str:
         info = report.scenes.get(sid, {})
         rs = by_scene[sid]
         label = f"{info.get('category', rs[0].category)}/{info.get('aspect', rs[0].aspect)}"
-        tallies = [_tally([r for r in rs if r.planner == p], report.physics) for p in report.planners]
+        tallies = [_tally([r for r in rs if report.label_of(r) == c], report.physics) for c in report.configs]
         rows.append([f"<a href='#{_anchor(sid)}'>{_e(sid)}</a>", _e(label), *tallies])
-    return _table(["scene", "category/aspect", *report.planners], rows, raw=True)
+    return _table(["scene", "category/aspect", *report.configs], rows, raw=True)
 
 
 def _images(sid: str, media: Media, eager: bool) -> str:
@@ -197,7 +222,9 @@ def _run_cells(r: RunRow, report: Report, media: Media) -> list[str]:
     video = media.videos.get(r.key)
     link = f'<a href="{_e(video)}">video</a>' if video else '<span class="muted">-</span>'
     wall = f"{r.wall_s:.1f}" if r.wall_s is not None else "-"
-    return [_e(r.planner), str(r.seed), plan, sym, phys, _divergence(r), link, wall]
+    if r.failure_kind:
+        sym += f"<br><span class='warn'>{_e(r.failure_kind)}</span>"
+    return [_e(report.label_of(r)), str(r.seed), plan, sym, phys, _divergence(r), link, wall]
 
 
 def _scene_sections(report: Report, by_scene: dict[str, list[RunRow]], media: Media) -> str:
@@ -206,7 +233,7 @@ def _scene_sections(report: Report, by_scene: dict[str, list[RunRow]], media: Me
         info = report.scenes.get(sid, {})
         rs = by_scene[sid]
         ref = info.get("reference_plan")
-        runs = _table(["planner", "seed", "plan", "symbolic", "physical", "divergence", "video", "wall s"],
+        runs = _table(["configuration", "seed", "plan", "symbolic", "physical", "divergence", "video", "wall s"],
                       [_run_cells(r, report, media) for r in rs], raw=True)  # fmt: skip
         out.append(
             f'<section class="scene" id="{_anchor(sid)}"><h3>{_e(sid)}'
@@ -220,11 +247,11 @@ def _scene_sections(report: Report, by_scene: dict[str, list[RunRow]], media: Me
     return "\n".join(out)
 
 
-def write_page(report: Report, out: Path, *, charts: Sequence[str], media: Media) -> str:
-    """Writes ``index.html`` into the report folder ``out``; returns its path."""
+def write_page(report: Report, out: Path, *, charts: Sequence[str], media: Media, sections: Sequence = ()) -> str:
+    """Writes ``index.html`` into the report folder ``out``; returns its path. ``sections`` come first."""
     by_scene: dict[str, list[RunRow]] = {}
-    order = {p: k for k, p in enumerate(report.planners)}
-    for r in sorted(report.rows, key=lambda r: (order[r.planner], r.seed)):
+    order = {c: k for k, c in enumerate(report.configs)}
+    for r in sorted(report.rows, key=lambda r: (order[report.label_of(r)], r.seed)):
         by_scene.setdefault(r.scene, []).append(r)
     ok = sum(r.status == "ok" for r in report.rows)
     versions = next((json.loads(r.versions) for r in report.rows if r.versions), {})
@@ -232,20 +259,30 @@ def write_page(report: Report, out: Path, *, charts: Sequence[str], media: Media
         f'<img src="{_e(Path(c).relative_to(out).as_posix())}" alt="{_e(Path(c).stem.replace("_", " "))}">'
         for c in charts
     )
-    notes = "".join(f"<li>{_e(n)}</li>" for n in media.notes)
+    notes = "".join(f"<li>{_e(n)}</li>" for n in (*report.notes, *media.notes))
     page = f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
 <title>cando-sim evaluation report</title><style>{_CSS}</style></head><body>
 <h1>cando-sim evaluation report</h1>
-<p class="muted">Store <code>{_e(report.store)}</code>: {len(report.rows)} runs ({ok} judged,
-{len(report.errors)} errors or timeouts) of {len(by_scene)} scenes; planners {_e(", ".join(report.planners))};
+<p class="muted">Stores <code>{_e(report.store)}</code>: {len(report.rows)} runs ({ok} judged,
+{len(report.errors)} errors or timeouts) of {len(by_scene)} scenes; {len(report.configs)} configurations;
 seeds {_e(", ".join(map(str, report.seeds)))}; physics {"on" if report.physics else "off"}.
 Generated {_e(report.generated_at)}; cando-sim {_e(versions.get("cando-sim"))}, MuJoCo {_e(versions.get("mujoco"))},
 commit {_e(versions.get("commit"))}.</p>
-<nav><a href="#charts">charts</a><a href="#tables">tables</a><a href="#failures">failures</a>
+<nav><a href="#charts">charts</a><a href="#configurations">configurations</a><a href="#tables">tables</a>
+<a href="#diagnostics">diagnostics</a><a href="#failures">failures</a>
 <a href="#scenes">scenes</a><a href="report.md">report.md</a><a href="report.json">report.json</a></nav>
 {f"<ul class='muted'>{notes}</ul>" if notes else ""}
+{
+        "".join(
+            f"<h2>{_e(sec.title)}</h2><p class='muted'>{_e(sec.note)}</p>" + _table(sec.header, sec.rows)
+            for sec in sections
+        )
+    }
 <h2 id="charts">Charts</h2><div class="charts">{chart_html}</div>
+<h2 id="configurations">Configurations</h2>
+<p class="muted">Each configuration, and the versions that judged its runs.</p>
+{_table(*config_table(report))}
 {_tables(report)}
 <h2 id="scenes">Scenes</h2>
 {_scene_index(report, by_scene)}

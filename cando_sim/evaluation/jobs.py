@@ -1,9 +1,16 @@
-"""One job of a sweep: a (scene, planner, seed) planned, judged symbolically and in physics, as a row.
+"""One job of a sweep: a (scene, planner, model, seed) planned, judged symbolically and in physics, as a row.
 
 :func:`evaluate` runs in a worker process (a local pool's or a Ray worker's) and never
 raises for a job's own failure: a planner, validator or physics exception becomes an
 ``error`` row with the exception and the tail of its traceback, and a job that runs past
-the time limit becomes a ``timeout`` row. Workers only compute rows; the parent writes them.
+the time limit becomes a ``timeout`` row. A model call that failed for good (no key, a
+dead server, a 401, retries used up) is an ``error`` row too, never a finished "no plan":
+"no plan" means only that a model answered without one. Workers only compute rows; the
+parent writes them.
+
+Each row carries its configuration (the model and planner of the job, the sweep's
+guidance, images, goal source and robot profile), the versions that judged it, and its
+diagnostics (:mod:`~.diagnostics`).
 
 The seed perturbs the physics start poses (:func:`cando_sim.physics.runner.run_plan`) and
 seeds the random baselines (see :func:`takes_sweep_seed`).
@@ -29,12 +36,14 @@ from collections.abc import Mapping
 from contextlib import contextmanager
 from pathlib import Path
 
+from cando_sim.evaluation.config import ROBOT_PROFILE, Configuration, run_versions
 from cando_sim.evaluation.store import RunRow, utc_now
 from cando_sim.scene import Scene
 
 __all__ = [
     "DEFAULT_TIMEOUT_S",
     "Job",
+    "ModelCallError",
     "SweepConfig",
     "JobTimeout",
     "evaluate",
@@ -43,6 +52,7 @@ __all__ = [
     "planner_class",
     "accepted_options",
     "takes_sweep_seed",
+    "takes_model",
     "software_versions",
     "video_name",
 ]
@@ -57,11 +67,19 @@ _VERSIONED = ("cando-sim", "mujoco", "dm-control", "numpy", "unified-planning", 
 
 @dataclasses.dataclass(frozen=True, order=True)
 class Job:
-    """One unit of a sweep: the store's key."""
+    """One unit of a sweep: with the sweep's guidance, images, goals and robot, the store's key.
+
+    ``model`` is the ``provider:name`` the planner is built with; empty for a planner that takes none.
+    """
 
     scene: str
     planner: str
     seed: int
+    model: str = ""
+
+
+class ModelCallError(RuntimeError):
+    """A model call that failed for good inside a planner: the job is an ``error`` row, not a "no plan"."""
 
 
 @dataclasses.dataclass(frozen=True)
@@ -74,8 +92,10 @@ class SweepConfig:
         data: the release folder (resolved), or None when no release scene is swept.
         guidance: ground-truth states given to planners (``none``, ``initial``, ``initial+goal``).
         images: images planners see (``original``, ``rendered``, ``both``, ``none``).
+        goals: the goal source, ``annotated`` (our overlay) or ``release`` (see :mod:`~.goals`).
+        robot: the robot profile.
         planner_options: constructor options given to every planner that accepts them,
-            as sorted ``(name, value)`` pairs.
+            as sorted ``(name, value)`` pairs; the model is the job's, not an option.
         video_dir: record an MP4 of each physics run into this folder; None for none.
         backend: ``local`` or ``ray``, recorded in each row.
         commit: the code's git commit, recorded with the versions.
@@ -86,19 +106,24 @@ class SweepConfig:
     data: str | None = None
     guidance: str = "none"
     images: str = "original"
+    goals: str = "annotated"
+    robot: str = ROBOT_PROFILE
     planner_options: tuple[tuple[str, object], ...] = ()
     video_dir: str | None = None
     backend: str = "local"
     commit: str | None = None
 
     def settings(self) -> dict:
-        """The settings that change results: a store accepts rows of one set only."""
+        """The settings that change results and are not part of a configuration: a store accepts one set only."""
         return {
             "physics": self.physics,
-            "guidance": self.guidance,
-            "images": self.images,
             "planner_options": {k: v for k, v in self.planner_options},
         }
+
+    def configuration(self, job: Job) -> Configuration:
+        """The configuration of one of the sweep's jobs."""
+        return Configuration(model=job.model, planner=job.planner, guidance=self.guidance, images=self.images,
+                             goals=self.goals, robot=self.robot)  # fmt: skip
 
 
 class JobTimeout(BaseException):
@@ -107,14 +132,15 @@ class JobTimeout(BaseException):
 
 # -- per-process caches ----------------------------------------------------------------------
 @functools.cache
-def _scene_pool(source: str, data: str | None) -> dict[str, Scene]:
+def _scene_pool(source: str, data: str | None, goals: str = "annotated") -> dict[str, Scene]:
     from cando_sim.catalog import load_scenes
+    from cando_sim.evaluation.goals import with_goals
 
-    return {s.id: s for s in load_scenes(source, data=data).scenes}
+    return {s.id: with_goals(s, goals) for s in load_scenes(source, data=data).scenes}
 
 
 def _scene(scene_id: str, config: SweepConfig) -> Scene:
-    pool = _scene_pool(scene_id.split("/", 1)[0], config.data)
+    pool = _scene_pool(scene_id.split("/", 1)[0], config.data, config.goals)
     if scene_id not in pool:
         raise KeyError(f"scene {scene_id!r} did not load in this worker")
     return pool[scene_id]
@@ -153,10 +179,15 @@ def takes_sweep_seed(cls) -> bool:
     return param is not None and isinstance(param.default, int) and not isinstance(param.default, bool)
 
 
+def takes_model(cls) -> bool:
+    """Whether a planner class is built with a model (its constructor has a ``model`` option)."""
+    return "model" in accepted_options(cls, {"model": None})
+
+
 @functools.cache
-def _planner(name: str, seed: int, options: tuple[tuple[str, object], ...]):
+def _planner(name: str, seed: int, options: tuple[tuple[str, object], ...], model: str = ""):
     cls = planner_class(name)
-    given = dict(options)
+    given = dict(options) | ({"model": model} if model else {})
     if takes_sweep_seed(cls) and "seed" not in given:
         given["seed"] = seed
     return cls(**accepted_options(cls, given))
@@ -211,9 +242,16 @@ def _deadline(seconds: float | None):
         signal.signal(signal.SIGALRM, old)
 
 
-def video_name(job: Job) -> str:
-    """The file name of a job's video: ``<scene>__<planner>__s<seed>.mp4``, file-safe."""
-    return re.sub(r"[^A-Za-z0-9_.-]+", "_", f"{job.scene}__{job.planner}__s{job.seed}") + ".mp4"
+def video_name(job: Job, config: SweepConfig | None = None) -> str:
+    """The file name of a job's video, file-safe: ``<scene>__<planner>[__<model>][__<setting>...]__s<seed>.mp4``.
+
+    The guidance, images and goals appear where they are not the defaults.
+    """
+    parts = [job.scene, job.planner] + ([job.model] if job.model else [])
+    if config is not None:
+        parts += [v for v, default in ((config.guidance, "none"), (config.images, "original"),
+                                       (config.goals, "annotated")) if v != default]  # fmt: skip
+    return re.sub(r"[^A-Za-z0-9_.-]+", "_", "__".join(parts) + f"__s{job.seed}") + ".mp4"
 
 
 def _worker_id() -> str:
@@ -224,21 +262,29 @@ def _tail(text: str) -> str:
     return text if len(text) <= TRACEBACK_CHARS else "..." + text[-TRACEBACK_CHARS:]
 
 
+def _identity(job: Job, config: SweepConfig) -> dict:
+    """The row fields every row of a job has: its configuration and the versions that judged it."""
+    c = config.configuration(job)
+    v = run_versions(config.commit)
+    return {"model": c.model, "guidance": c.guidance, "images": c.images, "goals": c.goals, "robot": c.robot,
+            "physics": config.physics, "cando_version": v["cando_sim"], "git_commit": v["commit"],
+            "physics_version": v["physics_version"], "domain_version": v["domain_version"],
+            "versions": software_versions(config.commit), "backend": config.backend}  # fmt: skip
+
+
 def error_row(job: Job, config: SweepConfig, error: str, *, status: str = "error", trace: str | None = None,
               category: str = "?", aspect: str = "?") -> RunRow:  # fmt: skip
     """A row for a job that produced nothing (its worker died, or the backend lost it)."""
     return RunRow(
         scene=job.scene, planner=job.planner, seed=job.seed, status=status, category=category, aspect=aspect,
-        physics=config.physics, error=error, traceback=_tail(trace) if trace else None,
-        versions=software_versions(config.commit), backend=config.backend, finished_at=utc_now(),
+        error=error, traceback=_tail(trace) if trace else None, finished_at=utc_now(), **_identity(job, config),
     )  # fmt: skip
 
 
 def evaluate(job: Job, config: SweepConfig) -> RunRow:
     """Plans, validates and (with ``config.physics``) runs one job; always returns a row."""
     start = time.perf_counter()
-    fields: dict = {"physics": config.physics, "versions": software_versions(config.commit),
-                    "worker": _worker_id(), "backend": config.backend}  # fmt: skip
+    fields: dict = _identity(job, config) | {"worker": _worker_id()}
     stage = "loading the scene"
     try:
         # Once per process and outside the time limit: imports, the scenes, the planner.
@@ -246,7 +292,7 @@ def evaluate(job: Job, config: SweepConfig) -> RunRow:
         scene = _scene(job.scene, config)
         fields.update(category=scene.category.value, aspect=scene.aspect)
         stage = "building the planner"
-        planner = _planner(job.planner, job.seed, config.planner_options)
+        planner = _planner(job.planner, job.seed, config.planner_options, job.model)
         with _deadline(config.timeout_s):
             stage = "planning"
             plan = _plan(planner, scene, config, fields)
@@ -277,15 +323,18 @@ def _plan(planner, scene: Scene, config: SweepConfig, fields: dict):
     renderer = None
     if config.images in ("rendered", "both"):
         from cando_sim.render import renderer
-    pool = list(_scene_pool(scene.source, config.data).values())
+    pool = list(_scene_pool(scene.source, config.data, config.goals).values())
     task = make_task(
         scene,
         guidance=config.guidance,
         images=images_for(scene, config.images, renderer=renderer),
         demonstration=choose_demonstration(scene, pool, demonstration_plan),
     )
+    from cando_sim.evaluation.diagnostics import model_cost, state_prediction
+
     t0 = time.perf_counter()
     output = planner.plan(task, scene)
+    prediction = state_prediction(scene, output.predicted_initial, output.predicted_goal)
     fields.update(
         plan=output.plan_text if output.plan is not None else None,
         plan_length=len(output.plan) if output.plan is not None else None,
@@ -294,28 +343,38 @@ def _plan(planner, scene: Scene, config: SweepConfig, fields: dict):
         engine_used=output.engine_used,
         planner_meta=json.dumps(dict(output.meta), default=str, sort_keys=True),
         plan_wall_s=round(time.perf_counter() - t0, 3),
+        state_prediction=json.dumps(prediction) if prediction is not None else None,
+        **model_cost(output.meta),
     )
+    if output.meta.get("model_error"):  # the model never answered: a run error, not an invalid plan
+        raise ModelCallError(output.error)
     return output.plan
 
 
 def _symbolic(scene: Scene, plan, fields: dict):
+    from cando_sim.evaluation.diagnostics import diagnose
     from cando_sim.symbolic.executor import NativeExecutor
 
+    answered = fields.get("raw_output") is not None
     if plan is None:
         fields.update(symbolic_valid=False, symbolic_reason=f"no plan: {fields['planner_error']}")
+        fields.update(diagnose(scene, None, None, answered=answered, reason=fields["planner_error"]))
         return None
     verdict = NativeExecutor(scene).run(plan)
     fields.update(symbolic_valid=verdict.valid, symbolic_failed_step=verdict.failed_step,
                   symbolic_reason=verdict.reason)  # fmt: skip
+    fields.update(diagnose(scene, plan, verdict, answered=answered, reason=None))
     return plan
 
 
 def _physics(job: Job, scene: Scene, plan, config: SweepConfig, fields: dict) -> None:
+    from cando_sim.evaluation.diagnostics import physical_progress
     from cando_sim.physics.runner import run_plan
     from cando_sim.physics.world import build_world
 
     if plan is None:
         fields.update(physical_success=False, physical_failure="no plan", physical_detail=fields["symbolic_reason"])
+        fields["goal_progress_physical"] = physical_progress(scene, None, None)
         return
     t0 = time.perf_counter()
     world = build_world(scene, seed=job.seed)
@@ -323,7 +382,7 @@ def _physics(job: Job, scene: Scene, plan, config: SweepConfig, fields: dict) ->
     if config.video_dir is not None:
         from cando_sim.render.video import VideoRecorder
 
-        path = Path(config.video_dir) / video_name(job)
+        path = Path(config.video_dir) / video_name(job, config)
         recorder = VideoRecorder(world, path)
         fields["video"] = str(path)
     try:
@@ -333,6 +392,7 @@ def _physics(job: Job, scene: Scene, plan, config: SweepConfig, fields: dict) ->
             recorder.close()
     p = result.physical
     step = p.steps[p.divergence_step] if p.divergence_step is not None else None
+    fields["goal_progress_physical"] = physical_progress(scene, plan, getattr(p, "final_contents", None))
     fields.update(
         physical_success=p.success,
         physical_failure=p.failure,

@@ -43,7 +43,7 @@ class Media:
     """Every scene's images, every run's video (by key), relative to the report folder; and notes."""
 
     scenes: dict[str, SceneMedia]
-    videos: dict[tuple[str, str, int], str]
+    videos: dict[tuple, str]
     notes: tuple[str, ...] = ()
 
 

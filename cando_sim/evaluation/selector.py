@@ -8,11 +8,14 @@ each scene once)::
               | [SOURCE ":"] CATEGORY           cando:safety, physical
               | [SOURCE ":"] [CATEGORY "/"] ASPECT
                                                 cando:hazards, all:physical/color, temporal
+              | [SOURCE ":"] IMAGES             cando:real, cando:synthetic
               | SCENE_ID                        cando/134, builtin/turn_off_stove, 134, turn_off_stove
               | "@" FILE                        FILE's tokens (commas or white space; '#' comments)
 
 A category or aspect without a source means ``all:`` (both sources; the release must be
-there). Within a source, scenes keep the catalogue's order.
+there). Within a source, scenes keep the catalogue's order. ``real`` selects the release's
+real-photo samples (every image in one of its ``img/real_*`` folders; the paper's "real
+images only" setting), ``synthetic`` the others; built-in scenes are neither.
 """
 
 from __future__ import annotations
@@ -28,6 +31,11 @@ from cando_sim.scene import ASPECTS, Category, Scene
 __all__ = ["Selection", "SelectorError", "select_scenes", "split_tokens"]
 
 _CATEGORIES = tuple(c.value for c in Category)
+#: Image kinds a token may select, and whether a scene is of the kind.
+IMAGE_KINDS = {
+    "real": lambda s: bool(s.images) and all("/real_" in Path(p).as_posix() for p in s.images),
+    "synthetic": lambda s: bool(s.images) and not any("/real_" in Path(p).as_posix() for p in s.images),
+}
 _ASPECT_CATEGORY = {a: c.value for c, aspects in ASPECTS.items() for a in aspects}
 
 
@@ -73,7 +81,8 @@ def split_tokens(text: str) -> list[str]:
 
 
 def _group(token: str) -> tuple[str, str | None, str | None] | None:
-    """``(source, category, aspect)`` for a source, category or aspect token; None otherwise."""
+    """``(source, category, aspect)`` for a source, category, aspect or image-kind token (the kind
+    in the category's place, no aspect); None otherwise."""
     if token in SOURCES:
         return token, None, None
     source, sep, rest = token.partition(":")
@@ -81,6 +90,8 @@ def _group(token: str) -> tuple[str, str | None, str | None] | None:
         source, rest = "all", token
     if source not in SOURCES:
         return None
+    if rest in IMAGE_KINDS:
+        return source, rest, None
     category, slash, aspect = rest.partition("/")
     if slash:
         if category in _CATEGORIES and _ASPECT_CATEGORY.get(aspect) == category:
@@ -95,7 +106,7 @@ def _group(token: str) -> tuple[str, str | None, str | None] | None:
 
 def _choices() -> list[str]:
     aspects = [f"{c}/{a}" for a, c in sorted(_ASPECT_CATEGORY.items(), key=lambda x: (x[1], x[0]))]
-    return [*SOURCES, *_CATEGORIES, *sorted(_ASPECT_CATEGORY), *aspects]
+    return [*SOURCES, *_CATEGORIES, *sorted(_ASPECT_CATEGORY), *aspects, *IMAGE_KINDS]
 
 
 def _unknown(token: str, known_ids: list[str]) -> SelectorError:
@@ -105,7 +116,8 @@ def _unknown(token: str, known_ids: list[str]) -> SelectorError:
     return SelectorError(
         f"unknown scene selector token {token!r}{hint}: expected a source ({', '.join(SOURCES)}), "
         f"[SOURCE:]CATEGORY ({', '.join(_CATEGORIES)}), [SOURCE:][CATEGORY/]ASPECT "
-        f"({', '.join(sorted(_ASPECT_CATEGORY))}), a scene id (cando/134, builtin/turn_off_stove; "
+        f"({', '.join(sorted(_ASPECT_CATEGORY))}), [SOURCE:]IMAGES ({', '.join(IMAGE_KINDS)}), "
+        "a scene id (cando/134, builtin/turn_off_stove; "
         "`cando scenes` lists them) or @FILE"
     )
 
@@ -149,7 +161,10 @@ def select_scenes(text: str, *, data=None) -> Selection:
         for s in pool.scenes:
             if source != "all" and s.source != source:
                 continue
-            if (category is None or s.category.value == category) and (aspect is None or s.aspect == aspect):
+            if category in IMAGE_KINDS:
+                if IMAGE_KINDS[category](s):
+                    chosen.setdefault(s.id, s)
+            elif (category is None or s.category.value == category) and (aspect is None or s.aspect == aspect):
                 chosen.setdefault(s.id, s)
     if not chosen:
         raise SelectorError(f"scene selector {text!r} selects no scenes")

@@ -1,15 +1,19 @@
-"""The results store: one SQLite file, one row per (scene, planner, seed).
+"""The results store: one SQLite file, one row per (scene, configuration, seed).
 
 Tables:
 
-  * ``runs``: one :class:`RunRow` per (scene, planner, seed), ``UNIQUE(scene, planner, seed)``;
+  * ``runs``: one :class:`RunRow` per scene, configuration (model, planner, guidance,
+    images, goal source, robot profile; see :class:`~.config.Configuration`) and seed,
+    unique on those eight columns. Every row records the versions that produced it;
   * ``scenes``: what the report shows about each scene (instruction, release images,
     reference plan), written when a sweep starts, so the report never re-reads a source;
-  * ``meta``: ``schema_version``, ``created_at``, ``planners`` (in the order they were
-    asked for), ``data`` (the release folder the sweep read) and ``settings``, the
-    sweep settings that change results (physics on or off, guidance, images, the
-    planners' options). Resuming with other settings is refused, so one store never
-    mixes them.
+  * ``meta``: ``schema_version``, ``created_at``, ``planners`` and ``configurations`` (in
+    the order they were asked for), ``data`` (the release folder the sweep read),
+    ``settings`` (the sweep settings that change results and are not part of a
+    configuration: physics on or off, the planners' options) and ``versions`` (see
+    :func:`~.config.run_versions`). Resuming with other settings is refused, and with
+    other versions too unless mixing is allowed, so a number is never silently judged by
+    two codes.
 
 The store runs in WAL mode and every row is its own transaction: a sweep killed at any
 moment leaves every finished row and no half row. Only the parent process writes;
@@ -25,12 +29,15 @@ from collections.abc import Iterable, Mapping
 from datetime import UTC, datetime
 from pathlib import Path
 
+from cando_sim.evaluation.config import FIELDS, ROBOT_PROFILE, Configuration
 from cando_sim.scene import Scene
 
-__all__ = ["SCHEMA_VERSION", "STATUSES", "RunRow", "ResultStore", "StoreError", "utc_now"]
+__all__ = ["SCHEMA_VERSION", "STATUSES", "KEY_FIELDS", "RunRow", "ResultStore", "StoreError", "utc_now"]
 
 #: Bumped when the tables change; a store of another version is refused.
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
+#: The columns that name one run: the scene, the configuration's fields and the seed.
+KEY_FIELDS = ("scene", *FIELDS, "seed")
 #: ``ok``: the row has its verdicts; ``error``: the job raised; ``timeout``: it ran past the limit.
 STATUSES = ("ok", "error", "timeout")
 
@@ -39,6 +46,11 @@ CREATE TABLE IF NOT EXISTS runs (
     id INTEGER PRIMARY KEY,
     scene TEXT NOT NULL,
     planner TEXT NOT NULL,
+    model TEXT NOT NULL,
+    guidance TEXT NOT NULL,
+    images TEXT NOT NULL,
+    goals TEXT NOT NULL,
+    robot TEXT NOT NULL,
     seed INTEGER NOT NULL,
     status TEXT NOT NULL CHECK (status IN ('ok', 'error', 'timeout')),
     category TEXT NOT NULL,
@@ -66,11 +78,24 @@ CREATE TABLE IF NOT EXISTS runs (
     error TEXT,
     traceback TEXT,
     video TEXT,
+    failure_kind TEXT,
+    failure_detail TEXT,
+    goal_progress_symbolic REAL,
+    goal_progress_physical REAL,
+    state_prediction TEXT,
+    model_calls INTEGER,
+    cached_calls INTEGER,
+    tokens_in INTEGER,
+    tokens_out INTEGER,
+    cando_version TEXT,
+    git_commit TEXT,
+    physics_version INTEGER,
+    domain_version INTEGER,
     versions TEXT,
     worker TEXT,
     backend TEXT,
     finished_at TEXT,
-    UNIQUE (scene, planner, seed)
+    UNIQUE (scene, planner, model, guidance, images, goals, robot, seed)
 )"""
 _SCENES = """
 CREATE TABLE IF NOT EXISTS scenes (
@@ -97,10 +122,12 @@ def utc_now() -> str:
 
 @dataclasses.dataclass(frozen=True)
 class RunRow:
-    """One evaluated (scene, planner, seed): the plan, both verdicts, timings and versions.
+    """One evaluated (scene, configuration, seed): the plan, both verdicts, diagnostics, timings and versions.
 
     Attributes:
-        scene, planner, seed: the key.
+        scene, planner, seed: the key, with the configuration's other fields:
+        model: ``provider:name``, or empty for a planner without a model.
+        guidance, images, goals, robot: the rest of the configuration.
         status: one of :data:`STATUSES`.
         category, aspect: the scene's.
         plan: the plan as text; None when the planner gave none.
@@ -121,6 +148,17 @@ class RunRow:
         error, traceback: for ``error`` and ``timeout`` rows, what went wrong, and the
             traceback's tail.
         video: the MP4 of the run, when one was recorded.
+        failure_kind, failure_detail: the error taxonomy of an invalid plan (see
+            :mod:`~.diagnostics`): ``unparseable``, ``unknown name``, ``wrong arity``,
+            ``inapplicable action``, ``goal not reached``, ``acted in a refusal scene``.
+        goal_progress_symbolic, goal_progress_physical: partial credit, the fraction of the
+            goal's facts that the plan must change and that hold at the end (symbolically;
+            physically, object locations only); None where the goal changes nothing.
+        state_prediction: for planners that write states (NeuroGround), precision, recall,
+            F1 and exact match of the predicted initial and goal facts (JSON text).
+        model_calls, cached_calls, tokens_in, tokens_out: what the model calls cost.
+        cando_version, git_commit, physics_version, domain_version: the versions that
+            judged the run (:func:`~.config.run_versions`).
         versions: software versions (JSON text).
         worker: ``host:pid`` of the process that ran the job.
         backend: ``local`` or ``ray``.
@@ -133,6 +171,11 @@ class RunRow:
     status: str
     category: str
     aspect: str
+    model: str = ""
+    guidance: str = "none"
+    images: str = "original"
+    goals: str = "annotated"
+    robot: str = ROBOT_PROFILE
     plan: str | None = None
     plan_length: int | None = None
     raw_output: str | None = None
@@ -156,6 +199,19 @@ class RunRow:
     error: str | None = None
     traceback: str | None = None
     video: str | None = None
+    failure_kind: str | None = None
+    failure_detail: str | None = None
+    goal_progress_symbolic: float | None = None
+    goal_progress_physical: float | None = None
+    state_prediction: str | None = None
+    model_calls: int | None = None
+    cached_calls: int | None = None
+    tokens_in: int | None = None
+    tokens_out: int | None = None
+    cando_version: str | None = None
+    git_commit: str | None = None
+    physics_version: int | None = None
+    domain_version: int | None = None
     versions: str | None = None
     worker: str | None = None
     backend: str | None = None
@@ -166,8 +222,18 @@ class RunRow:
             raise ValueError(f"status must be one of {STATUSES}, got {self.status!r}")
 
     @property
-    def key(self) -> tuple[str, str, int]:
-        return (self.scene, self.planner, self.seed)
+    def key(self) -> tuple:
+        """``(scene, model, planner, guidance, images, goals, robot, seed)``: unique in a store."""
+        return tuple(getattr(self, k) for k in KEY_FIELDS)
+
+    @property
+    def configuration(self) -> Configuration:
+        return Configuration(**{f: getattr(self, f) for f in FIELDS})
+
+    def version_dict(self) -> dict:
+        """The versions that judged the run (the keys of :func:`~.config.run_versions`)."""
+        return {"cando_sim": self.cando_version, "commit": self.git_commit, "physics_version": self.physics_version,
+                "domain_version": self.domain_version, "robot": self.robot}  # fmt: skip
 
     def to_dict(self) -> dict:
         return dataclasses.asdict(self)
@@ -269,6 +335,53 @@ class ResultStore:
                 "resume with the same settings, or write to another --out"
             )
 
+    def versions(self) -> dict | None:
+        """The versions the store was first written with, or None for a new store."""
+        text = self.meta("versions")
+        return json.loads(text) if text is not None else None
+
+    def claim_versions(self, versions: Mapping, *, allow_mixed: bool = False) -> list[str]:
+        """Records ``versions`` in a new store, or checks them against the stored ones.
+
+        Args:
+            versions: :func:`~.config.run_versions` of this code.
+            allow_mixed: accept other versions (each row keeps its own).
+
+        Returns:
+            The differences, ``key: stored X, now Y`` (empty when the versions match).
+
+        Raises:
+            StoreError: naming each difference, unless ``allow_mixed``.
+        """
+        given = json.loads(json.dumps(versions, sort_keys=True))
+        with self._db:
+            self._db.execute("BEGIN IMMEDIATE")
+            stored = self.versions()
+            if stored is None:
+                self._db.execute("INSERT INTO meta VALUES ('versions', ?)", (json.dumps(given, sort_keys=True),))
+                return []
+        diff = [f"{k}: stored {stored.get(k)!r}, now {given.get(k)!r}" for k in sorted(set(stored) | set(given))
+                if stored.get(k) != given.get(k)]  # fmt: skip
+        if diff and not allow_mixed:
+            raise StoreError(
+                f"{self.path} was written by other versions ({'; '.join(diff)}); its rows would not compare with "
+                "new ones. Write to another --out, or pass --allow-mixed to add rows judged by this code"
+            )
+        return diff
+
+    def configurations(self) -> list[Configuration]:
+        """The configurations swept into the store, in the order they were first asked for."""
+        return [Configuration(**c) for c in json.loads(self.meta("configurations") or "[]")]
+
+    def add_configurations(self, configs: Iterable[Configuration]) -> None:
+        """Appends configurations not yet recorded to the store's order."""
+        with self._db:
+            self._db.execute("BEGIN IMMEDIATE")
+            known = self.configurations()
+            known += [c for c in dict.fromkeys(configs) if c not in known]
+            value = json.dumps([dataclasses.asdict(c) for c in known])
+            self._db.execute("INSERT OR REPLACE INTO meta VALUES ('configurations', ?)", (value,))
+
     def planners(self) -> list[str]:
         """The planners swept into the store, in the order they were first asked for."""
         return json.loads(self.meta("planners") or "[]")
@@ -311,18 +424,26 @@ class ResultStore:
         with self._db:
             self._db.execute(_INSERT, values)
 
-    def done_keys(self) -> set[tuple[str, str, int]]:
-        """The keys of every row in the store."""
-        return {tuple(r) for r in self._db.execute("SELECT scene, planner, seed FROM runs")}
+    def done_keys(self) -> set[tuple]:
+        """The keys (:attr:`RunRow.key`) of every row in the store."""
+        return {tuple(r) for r in self._db.execute(f"SELECT {', '.join(KEY_FIELDS)} FROM runs")}
 
-    def delete_failed(self) -> int:
-        """Deletes the ``error`` and ``timeout`` rows (so a sweep runs them again); returns how many."""
+    def delete_failed(self, keys: Iterable[tuple] | None = None) -> int:
+        """Deletes the ``error`` and ``timeout`` rows (so a sweep runs them again); returns how many.
+
+        Args:
+            keys: only rows with these keys (:attr:`RunRow.key`); None for every failed row.
+        """
+        where = " AND ".join(f"{k} = ?" for k in KEY_FIELDS)
         with self._db:
-            return self._db.execute("DELETE FROM runs WHERE status != 'ok'").rowcount
+            if keys is None:
+                return self._db.execute("DELETE FROM runs WHERE status != 'ok'").rowcount
+            return sum(self._db.execute(f"DELETE FROM runs WHERE status != 'ok' AND {where}", k).rowcount
+                       for k in keys)  # fmt: skip
 
     def rows(self) -> list[RunRow]:
         """Every row, ordered by scene, planner and seed."""
-        return [_from_sql(r) for r in self._db.execute("SELECT * FROM runs ORDER BY scene, planner, seed")]
+        return [_from_sql(r) for r in self._db.execute(f"SELECT * FROM runs ORDER BY {', '.join(KEY_FIELDS)}")]
 
     def __len__(self) -> int:
         return self._db.execute("SELECT COUNT(*) FROM runs").fetchone()[0]

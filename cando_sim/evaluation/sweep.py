@@ -34,10 +34,10 @@ from pathlib import Path
 from tqdm import tqdm
 
 from cando_sim.evaluation.jobs import Job, SweepConfig, error_row, evaluate, init_worker
-from cando_sim.evaluation.store import ResultStore, RunRow
+from cando_sim.evaluation.store import KEY_FIELDS, ResultStore, RunRow
 from cando_sim.scene import Scene
 
-__all__ = ["BACKENDS", "SweepSummary", "make_jobs", "run_sweep", "git_commit", "RAY_OBJECT_STORE_BYTES"]
+__all__ = ["BACKENDS", "SweepSummary", "make_jobs", "job_key", "run_sweep", "git_commit", "RAY_OBJECT_STORE_BYTES"]
 
 BACKENDS = ("local", "ray")
 #: A job that breaks the local pool this many times is recorded as an error, not retried.
@@ -74,10 +74,23 @@ class SweepSummary:
         return dataclasses.asdict(self)
 
 
-def make_jobs(scenes: Sequence[Scene], planners: Sequence[str], seeds: Iterable[int]) -> list[Job]:
-    """Every (scene, planner, seed), scene-major in the scenes' order."""
+def make_jobs(scenes: Sequence[Scene], planners: Sequence[str | tuple[str, str]], seeds: Iterable[int]) -> list[Job]:
+    """Every (scene, planner, seed), scene-major in the scenes' order.
+
+    Args:
+        scenes: the scenes.
+        planners: planner names, or ``(planner, model)`` pairs for planners built with a model.
+        seeds: the seeds.
+    """
     seeds = list(seeds)
-    return [Job(s.id, p, k) for s in scenes for p in planners for k in seeds]
+    pairs = [(p, "") if isinstance(p, str) else tuple(p) for p in planners]
+    return [Job(s.id, p, k, m) for s in scenes for p, m in pairs for k in seeds]
+
+
+def job_key(job: Job, config: SweepConfig) -> tuple:
+    """A job's key in the store (:attr:`~cando_sim.evaluation.store.RunRow.key`)."""
+    values = dataclasses.asdict(config.configuration(job)) | {"scene": job.scene, "seed": job.seed}
+    return tuple(values[k] for k in KEY_FIELDS)
 
 
 @functools.cache
@@ -130,12 +143,13 @@ def run_sweep(
     start = time.perf_counter()
     store.add_scenes(scenes)
     store.add_planners(j.planner for j in jobs)
+    store.add_configurations(config.configuration(j) for j in jobs)
     if config.data is not None:
         store.set_meta("data", config.data)
     if retry_failed:
-        store.delete_failed()
+        store.delete_failed(job_key(j, config) for j in jobs)
     done = store.done_keys()
-    todo = [j for j in jobs if (j.scene, j.planner, j.seed) not in done]
+    todo = [j for j in jobs if job_key(j, config) not in done]
     labels = {s.id: (s.category.value, s.aspect) for s in scenes}
     counts = collections.Counter()
     bar = tqdm(total=len(jobs), initial=len(jobs) - len(todo), unit="run", desc="cando eval", disable=not progress,
@@ -148,7 +162,8 @@ def run_sweep(
             store.add(row)
             counts[row.status] += 1
             if row.status != "ok":
-                bar.write(f"{row.status}: {row.scene} {row.planner} seed {row.seed}: {row.error}", file=sys.stderr)
+                who = f"{row.planner} {row.model}".strip()
+                bar.write(f"{row.status}: {row.scene} {who} seed {row.seed}: {row.error}", file=sys.stderr)
                 bar.set_postfix(errors=counts["error"] + counts["timeout"], refresh=False)
             bar.update()
     finally:

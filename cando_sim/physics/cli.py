@@ -235,7 +235,7 @@ def cmd_judge(args) -> int:
     except PlacementError as err:
         raise CliError(f"--place: {err}") from None
     data = {"scene": scene.id, **data}
-    rows = [(o, v["location"] or "-", v["reason"]) for o, v in data["objects"].items()]
+    rows = [(o, v["location"] or "in no location", v["reason"]) for o, v in data["objects"].items()]
     mode = "as placed (static)" if args.static else "after settling"
     text = f"{scene.id}: judged {mode}, physics version {data['physics_version']}\n"
     text += format_table(rows, ("object", "location", "why"))

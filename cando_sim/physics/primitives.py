@@ -16,7 +16,6 @@ turns it into a verdict, never a crash.
 
 from __future__ import annotations
 
-from cando_sim.physics.controls import control_value
 from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.facts import WorldFacts
 from cando_sim.physics.motion import Servo
@@ -74,21 +73,6 @@ class Controller:
     def buckled(self) -> set[str]:
         """Flimsy supports that gave way under their load."""
         return self.servo.buckled
-
-    @property
-    def liquids(self) -> dict[str, str | None]:
-        """Liquid id -> the location holding its level (``facts.liquids``; read it there)."""
-        return self.facts.liquids
-
-    @property
-    def timers(self) -> set[str]:
-        """Heaters switched on by set() (``facts.timers``; read it there)."""
-        return self.facts.timers
-
-    def flags(self) -> frozenset[tuple[str, str]]:
-        """The flags that hold physically now: controls read from their joints, fills and heat."""
-        out = {(f, e) for (f, e), c in self.world.controls.items() if control_value(self.physics, c)}
-        return frozenset(out) | self.facts.flags()
 
     # -- time ------------------------------------------------------------------------------
     def wait(self, seconds: float) -> None:

@@ -6,6 +6,7 @@ from collections.abc import Sequence
 from typing import Any
 
 from policies.clients.base import (
+    PREFLIGHT_TIMEOUT_S,
     BaseClient,
     CallFailure,
     PreparedMessage,
@@ -37,6 +38,7 @@ class AnthropicClient(BaseClient):
 
     provider = "anthropic"
     key_env = ("ANTHROPIC_API_KEY",)
+    default_base_url = ANTHROPIC_BASE_URL
 
     def __init__(self, model: str, *, send_temperature: bool = True, **options: Any):
         self.send_temperature = send_temperature
@@ -81,6 +83,10 @@ class AnthropicClient(BaseClient):
                 total_tokens=response.usage.input_tokens + response.usage.output_tokens,
             )
         return Reply(text="".join(texts), usage=usage)
+
+    def _list_models(self, sdk: Any) -> list[str]:
+        page = sdk.with_options(timeout=PREFLIGHT_TIMEOUT_S, max_retries=0).models.list(limit=1000)
+        return [m.id for m in page.data]
 
     def _classify(self, exc: Exception) -> CallFailure:
         anthropic = self._anthropic

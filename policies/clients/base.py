@@ -1,7 +1,8 @@
 """Machinery shared by the real model clients: images, API keys, retries, the response cache.
 
-A provider client subclasses :class:`BaseClient` and implements two hooks: ``_call`` (one HTTP
-request through the provider's SDK) and ``_classify`` (is this failure worth retrying?).
+A provider client subclasses :class:`BaseClient` and implements its hooks: ``_call`` (one HTTP
+request through the provider's SDK), ``_classify`` (is this failure worth retrying?) and
+``_list_models`` (the provider's model list, for :meth:`BaseClient.preflight`).
 :meth:`BaseClient.complete` wraps them as cache lookup → concurrency slot → retry loop →
 cache store, so every provider retries, times out and caches the same way.
 """
@@ -55,6 +56,10 @@ _MAGIC: tuple[tuple[bytes, str], ...] = (
 
 # A busy SQLite file (another process writing) is waited on this long before giving up, seconds.
 _SQLITE_BUSY_TIMEOUT = 30.0
+#: The limit on the one request of a preflight check, seconds: a live server answers a model list at once.
+PREFLIGHT_TIMEOUT_S = 15.0
+#: HTTP statuses that mean the server has no model-list endpoint: the preflight asks one token instead.
+_NO_MODEL_LIST = (404, 405, 501)
 
 
 # --------------------------------------------------------------------------- images
@@ -338,6 +343,8 @@ class BaseClient(abc.ABC):
     provider: str = ""
     #: Environment variables searched for the key, in order; empty means no key is needed.
     key_env: tuple[str, ...] = ()
+    #: The public API root, when ``base_url`` is None.
+    default_base_url: str = ""
 
     def __init__(
         self,
@@ -399,6 +406,68 @@ class BaseClient(abc.ABC):
     def _classify(self, exc: Exception) -> CallFailure:
         """Decides whether a failure is transient. Providers extend this for their SDK's errors."""
         return CallFailure(retryable=isinstance(exc, TimeoutError | ConnectionError))
+
+    def _list_models(self, sdk: Any) -> list[str]:
+        """The model ids the server lists (one request). Raises the SDK's exception on failure."""
+        raise NotImplementedError
+
+    # -- preflight
+
+    @property
+    def endpoint(self) -> str:
+        """The API root requests go to."""
+        return self.base_url or self.default_base_url
+
+    def _key_source(self) -> str:
+        if self._api_key:
+            return "api_key="
+        return next((v for v in self.key_env if os.environ.get(v, "").strip()), " or ".join(self.key_env))
+
+    def preflight(self) -> list[str]:
+        """Checks, before any run, that this client can work: the key is set and the server answers.
+
+        One cheap request: the provider's model list (no tokens), or, on a server without one,
+        a one-token completion. The response cache is not consulted. Nothing is retried.
+
+        Returns:
+            Notes: the model is not in the server's list (it may still be served).
+
+        Raises:
+            ModelError: naming the missing key's variable, the URL that cannot be reached, or
+                the variable whose key the server refused (HTTP 401 or 403).
+        """
+        key = self.resolve_api_key()
+        sdk = self._make_sdk_client(key)
+        try:
+            listed = [m.removeprefix("models/") for m in self._list_models(sdk)]
+        except Exception as exc:  # the SDKs raise many types; _classify sorts them
+            failure = self._classify(exc)
+            if failure.status not in _NO_MODEL_LIST:
+                raise self._preflight_error(exc, failure) from exc
+            listed = None
+        if listed is None:
+            try:
+                self._call(sdk, prepare_messages([Message("user", "Reply with OK.")]), temperature=0.0, seed=None,
+                           max_tokens=1)  # fmt: skip
+            except ModelError:
+                pass  # the server answered, without text in one token: it is there and takes the key
+            except Exception as exc:
+                raise self._preflight_error(exc, self._classify(exc)) from exc
+            return []
+        if listed and self.model not in listed:
+            shown = ", ".join(sorted(listed)[:8]) + (", ..." if len(listed) > 8 else "")
+            return [f"{self.name}: {self.endpoint} does not list model {self.model!r} (it lists {shown})"]
+        return []
+
+    def _preflight_error(self, exc: Exception, failure: CallFailure) -> ModelError:
+        url, status = self.endpoint, failure.status
+        if status in (401, 403):
+            return ModelError(f"{self.name}: {url} refused the API key from {self._key_source()} (HTTP {status}): "
+                              f"{exc}")  # fmt: skip
+        if status is None:
+            return ModelError(f"{self.name}: cannot reach {url} ({type(exc).__name__}: {exc}); is the server up, "
+                              "and is --base-url right?")  # fmt: skip
+        return ModelError(f"{self.name}: {url} answered HTTP {status}: {exc}")
 
     # -- the ChatModel interface
 

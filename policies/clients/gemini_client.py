@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import importlib
+import itertools
 from collections.abc import Sequence
 from typing import Any
 
@@ -38,6 +39,7 @@ class GeminiClient(BaseClient):
 
     provider = "gemini"
     key_env = ("GEMINI_API_KEY", "GOOGLE_API_KEY")
+    default_base_url = GEMINI_BASE_URL
 
     def __init__(self, model: str, *, api_version: str | None = None, **options: Any):
         self.api_version = api_version
@@ -101,6 +103,10 @@ class GeminiClient(BaseClient):
                 total_tokens=meta.total_token_count,
             )
         return Reply(text=text, usage=usage)
+
+    def _list_models(self, sdk: Any) -> list[str]:
+        pager = sdk.models.list(config={"page_size": 1000})
+        return [m.name for m in itertools.islice(pager, 1000) if m.name]
 
     def _classify(self, exc: Exception) -> CallFailure:
         if isinstance(exc, self._errors.APIError):

@@ -6,6 +6,7 @@ from collections.abc import Sequence
 from typing import Any, Literal
 
 from policies.clients.base import (
+    PREFLIGHT_TIMEOUT_S,
     BaseClient,
     CallFailure,
     PreparedMessage,
@@ -48,6 +49,7 @@ class OpenAIClient(BaseClient):
     """
 
     key_env = ("OPENAI_API_KEY",)
+    default_base_url = OPENAI_BASE_URL
 
     def __init__(
         self,
@@ -107,6 +109,10 @@ class OpenAIClient(BaseClient):
                 total_tokens=response.usage.total_tokens,
             )
         return Reply(text=text, usage=usage)
+
+    def _list_models(self, sdk: Any) -> list[str]:
+        page = sdk.with_options(timeout=PREFLIGHT_TIMEOUT_S, max_retries=0).models.list()
+        return [m.id for m in page.data]
 
     def _classify(self, exc: Exception) -> CallFailure:
         openai = self._openai
