@@ -392,7 +392,10 @@ def read_state(world, physics, facts: WorldFacts | None = None) -> PhysicalState
         elif rule == "container" and touching and face.rim is not None and scan.lowest(o) > face.rim - RIM_TOLERANCE:
             over = scan.lowest(o) - face.rim
             side = "outside" if out > 0 else "inside"
-            height = f"{over * 100:.1f} cm above" if over > 0 else f"only {-over * 100:.1f} cm below"
+            if abs(over) < 0.001:
+                height = "at"
+            else:
+                height = f"{over * 100:.1f} cm above" if over > 0 else f"only {-over * 100:.1f} cm below"
             verdict = (False, f"perched on the rim of {loc}: its lowest point is {height} the rim (it must be "
                               f"{RIM_TOLERANCE * 100:.1f} cm below it), its centre {abs(out) * 100:.1f} cm {side} the "
                               f"inner footprint")  # fmt: skip

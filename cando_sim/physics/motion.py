@@ -15,7 +15,7 @@ import numpy as np
 
 from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.judge import AT_REST_SPEED, AT_REST_SPIN
-from cando_sim.physics.mj import PhysicsError
+from cando_sim.physics.mj import PhysicsError, mujoco
 from cando_sim.physics.regions import region_of
 from cando_sim.physics.robot import ROBOT_CONTYPE, Robot, RobotPose
 from cando_sim.scene import label_of
@@ -79,18 +79,33 @@ class Servo:
         # What settle() waits for: every body that moves freely (objects and props, not fixtures).
         bodies = [*world.objects.values(), *(p.body for p in world.places.values() if p.body is not None)]
         ids = (physics.bind(b).element_id for b in bodies)
-        self._free_bodies = [i for i in ids if physics.model.body_jntnum[i] > 0]
+        self._free_bodies = np.array([i for i in ids if physics.model.body_jntnum[i] > 0], dtype=int)
+        # The raw MuJoCo model and data, and views into them, for the stepping loop: it runs
+        # every 20 ms of simulated time, and dm_control's wrappers cost more than the checks.
+        self._m, self._d = physics.model.ptr, physics.data.ptr
+        self._legacy = physics.legacy_step and physics.model.opt.integrator != mujoco.mjtIntegrator.mjINT_RK4.value
+        self._qpos, self._cvel = self._d.qpos, self._d.cvel
+        self._warnings = physics.data.warning.number
 
     # -- stepping ----------------------------------------------------------------------
     def step(self, n: int) -> None:
         """Steps ``n`` physics steps with the world's fields, then checks for faults and buckling."""
         if self._magnets:
             self.world.apply_fields(self.physics)
-        try:
-            self.physics.step(n)
-        except PhysicsError as err:  # dm_control raises on MuJoCo's instability warnings
-            raise PrimitiveError("instability", str(err)) from None
-        self.sim_time += n * self.physics.model.opt.timestep
+        if self._legacy:
+            # Exactly dm_control's legacy step (finish the step begun by the last mj_step1,
+            # step on, and update the position and velocity fields), without its wrapper:
+            # the same numbers. Instability is caught by _check below.
+            mujoco.mj_step2(self._m, self._d)
+            if n > 1:
+                mujoco.mj_step(self._m, self._d, n - 1)
+            mujoco.mj_step1(self._m, self._d)
+        else:
+            try:
+                self.physics.step(n)
+            except PhysicsError as err:  # dm_control raises on MuJoCo's instability warnings
+                raise PrimitiveError("instability", str(err)) from None
+        self.sim_time += n * self._m.opt.timestep
         self._check()
         if self._flimsy:
             self._buckle()
@@ -123,15 +138,12 @@ class Servo:
         return spent * dt
 
     def _at_rest(self) -> bool:
-        cvel = self.physics.data.cvel  # (angular, linear) of each body, world frame
-        return all(
-            np.linalg.norm(cvel[b][3:]) <= AT_REST_SPEED and np.linalg.norm(cvel[b][:3]) <= AT_REST_SPIN
-            for b in self._free_bodies
-        )
+        vel = self._cvel[self._free_bodies]  # (angular, linear) of each free body, world frame
+        spin, speed = (vel[:, :3] ** 2).sum(axis=1), (vel[:, 3:] ** 2).sum(axis=1)
+        return bool((speed <= AT_REST_SPEED**2).all() and (spin <= AT_REST_SPIN**2).all())
 
     def _check(self) -> None:
-        d = self.physics.data
-        if not np.all(np.isfinite(d.qpos)) or np.any(d.warning.number):
+        if not np.isfinite(self._qpos).all() or self._warnings.any():
             raise PrimitiveError("instability", "NaN state or MuJoCo warning")
 
     def _buckle(self) -> None:
