@@ -252,6 +252,7 @@ def main() -> None:
     ap.add_argument("--plans", choices=("engine", "reference", "both"), default="engine",
                     help="the plans the sweep runs: A* engine plans, human reference plans, or both")  # fmt: skip
     ap.add_argument("--baseline", metavar="REF", help="first run this benchmark at git revision REF, then compare")
+    ap.add_argument("--sweep-only", action="store_true", help="the sweep alone: no stepping speed, no longest plan")
     args = ap.parse_args()
     if args.baseline:
         baseline = run_baseline(args)
@@ -263,6 +264,9 @@ def main() -> None:
     scene = sset.get(args.scene)
     print(f"mujoco {mujoco.__version__}  cpus={len(os.sched_getaffinity(0))}")
 
+    if args.sweep_only:
+        run_sweep(args, sset, seeds)
+        return
     # Stepping speed, one model.
     engine = solve(scene)
     plan = engine.plan if engine.solved else scene.reference_plan
@@ -306,11 +310,32 @@ def main() -> None:
     start = time.perf_counter()
     r = run_plan(longest, plans[longest.id].plan, seed=seeds[0])
     longest_wall = time.perf_counter() - start
+    args.speed = {
+        "scene": scene.id,
+        "bare_steps_per_s": round(bare, 1),
+        "primitive_steps_per_s": round(p_rate, 1),
+        "replay_steps_per_s": round(r_rate, 1),
+        "ratio": round(p_rate / r_rate, 4),
+        "ratio_to_idle": round(p_rate / bare, 4),
+        "longest_plan": {
+            "scene": longest.id,
+            "actions": len(plans[longest.id].plan),
+            "wall_time_s": round(longest_wall, 3),
+        },
+    }
     print(f"\nlongest engine plan: {longest.id}, {len(plans[longest.id].plan)} actions: {longest_wall:.2f} s wall "
           f"(world build included), {r.physical.sim_time_s:.1f} s simulated, physical "
           f"{'success' if r.physical.success else 'failure ' + str(r.physical.failure)}")  # fmt: skip
 
-    # The sweep.
+    walls, all_rows = run_sweep(args, sset, seeds)
+    if args.baseline:
+        current["sweep_wall_s"] = {k: round(v, 1) for k, v in walls.items()}
+        current["results"] = all_rows
+        compare(baseline, current)
+
+
+def run_sweep(args, sset, seeds) -> tuple[dict, list[dict]]:
+    """The physical sweep of the chosen scenes and plans, per seed; prints its tables, writes --json."""
     pool_scenes = [s for s in sset.scenes if args.scenes == "all" or s.source == args.scenes]
     chosen = pool_scenes[::QUICK_STRIDE] if args.quick else pool_scenes
     ids = [s.id for s in chosen]
@@ -335,17 +360,7 @@ def main() -> None:
 
     if args.json:
         out = {
-            "scene": scene.id,
-            "bare_steps_per_s": round(bare, 1),
-            "primitive_steps_per_s": round(p_rate, 1),
-            "replay_steps_per_s": round(r_rate, 1),
-            "ratio": round(p_rate / r_rate, 4),
-            "ratio_to_idle": round(p_rate / bare, 4),
-            "longest_plan": {
-                "scene": longest.id,
-                "actions": len(plans[longest.id].plan),
-                "wall_time_s": round(longest_wall, 3),
-            },
+            **getattr(args, "speed", {}),
             "sweep_wall_s": {str(k): round(v, 1) for k, v in walls.items()},
             "workers": args.workers,
             "peak_rss_mb": sorted(rss.values()),
@@ -354,10 +369,7 @@ def main() -> None:
         with open(args.json, "w", encoding="utf-8") as f:
             json.dump(out, f, indent=1, ensure_ascii=False)
         print(f"wrote {len(all_rows)} results to {args.json}")
-    if args.baseline:
-        current["sweep_wall_s"] = {k: round(v, 1) for k, v in walls.items()}
-        current["results"] = all_rows
-        compare(baseline, current)
+    return walls, all_rows
 
 
 # -- before and after ---------------------------------------------------------------------

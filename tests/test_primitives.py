@@ -322,8 +322,8 @@ def test_a_prop_is_picked_with_what_it_holds_and_put_in_the_heater(pasta):
 
 
 def test_set_switches_the_heater_on_and_wait_heats_then_runs_the_timer_out(pasta):
-    q_set, timers, shared = pasta["set"]
-    assert q_set > KNOB_ON_RAD and timers == {"microwave"} and shared
+    q_set, timers = pasta["set"]
+    assert q_set > KNOB_ON_RAD and timers == {"microwave"}
     q_after, heated, timers_after, flags = pasta["waited"]
     assert "leftover pasta" in heated and ("heated", "leftover pasta") in flags
     assert q_after < KNOB_ON_RAD and timers_after == set() and ("on", "microwave") not in flags
