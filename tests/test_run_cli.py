@@ -16,6 +16,7 @@ import cv2
 import pytest
 
 from cando_sim.cli import main
+from cando_sim.physics import PHYSICS_VERSION
 
 REPO = Path(__file__).resolve().parents[1]
 SCENE = "builtin/green_pear"  # green pear from the fruit bowl to the user: five actions
@@ -66,7 +67,12 @@ def test_a_symbolically_invalid_plan(cando):
     assert code == 0  # the run finished; the verdicts say how it went
     assert data["symbolic"]["valid"] is False and data["symbolic"]["failed_step"] == 1
     assert data["physical"]["success"] is False and data["seed"] == 0
-    assert [s["action"] for s in data["steps"]] == ["go(user)"]  # physics stops where symbols did
+    # Physics attempts the pick too (it is independent of the symbolic check), and fails it
+    # for its own reason: the pear is not within reach at the user.
+    assert [s["action"] for s in data["steps"]] == ["go(user)", "pick(green pear)"]
+    assert data["physical"]["failure"] == "precondition" and data["physical"]["failed_step"] == 1
+    assert [s["symbolic_ok"] for s in data["steps"]] == [True, False]
+    assert data["physics_version"] == PHYSICS_VERSION
 
 
 def test_text_output_has_both_verdicts_and_a_step_table(cando):
@@ -77,8 +83,8 @@ def test_text_output_has_both_verdicts_and_a_step_table(cando):
     assert "symbolic:   INVALID" in out and "physical:   FAILURE goal" in out
     assert "divergence: none" in out and "s simulated in" in out
     header = next(line for line in lines if line.startswith("#"))
-    assert header.split() == ["#", "action", "physics", "sim", "s", "detail"]
-    assert lines[-1].split()[:3] == ["0", ONE_ACTION, "ok"]
+    assert header.split() == ["#", "action", "symbolic", "physics", "agree", "sim", "s", "detail"]
+    assert lines[-1].split()[:5] == ["0", ONE_ACTION, "ok", "ok", "yes"]
 
 
 @pytest.mark.parametrize(
@@ -159,7 +165,7 @@ def test_same_scene_plan_and_seed_give_bit_identical_poses_across_processes():
              for _ in range(2)]  # fmt: skip
     outs = []
     for p in procs:
-        out, err = p.communicate(timeout=120)
+        out, err = p.communicate(timeout=300)  # generous: a busy 2-core runner
         assert p.returncode == 0, err
         outs.append(json.loads(out.splitlines()[-1]))
     assert outs[0] and outs[0] == outs[1]
