@@ -34,3 +34,16 @@ def release_by_id(release):
 @pytest.fixture(scope="session")
 def builtin():
     return load_builtin()
+
+
+@pytest.fixture
+def cando(capsys):
+    """Runs ``cando`` in-process: ``cando(*argv) -> (exit code, stdout, stderr)``."""
+    from cando_sim.cli import main
+
+    def run(*argv):
+        code = main([str(a) for a in argv])
+        out, err = capsys.readouterr()
+        return code, out, err
+
+    return run

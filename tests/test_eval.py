@@ -21,7 +21,6 @@ from pathlib import Path
 
 import pytest
 
-from cando_sim.cli import main
 from cando_sim.evaluation import jobs as jobs_module
 from cando_sim.evaluation import sweep as sweep_module
 from cando_sim.evaluation.jobs import Job, SweepConfig, evaluate
@@ -42,16 +41,6 @@ LONG = "builtin/bedtime_tidy"
 VERDICT = ("status", "plan", "plan_length", "symbolic_valid", "symbolic_failed_step", "symbolic_reason",
            "physical_success", "physical_failure", "physical_detail", "divergence_step", "divergence_action",
            "steps", "sim_time_s")  # fmt: skip
-
-
-@pytest.fixture
-def cando(capsys):
-    def run(*argv):
-        code = main([str(a) for a in argv])
-        out, err = capsys.readouterr()
-        return code, out, err
-
-    return run
 
 
 def _rows(path) -> dict[tuple, RunRow]:

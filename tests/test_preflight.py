@@ -13,7 +13,6 @@ import socket
 import pytest
 from fake_models import FakeModelServer
 
-from cando_sim.cli import main
 from cando_sim.evaluation.store import ResultStore
 from policies.clients import OpenAIClient
 from policies.model import ModelError
@@ -44,16 +43,6 @@ def _sealed(monkeypatch, tmp_path):
 def server():
     with FakeModelServer({"good": lambda task: "Plan: done()"}, key="right-key") as s:
         yield s
-
-
-@pytest.fixture
-def cando(capsys):
-    def run(*argv):
-        code = main([str(a) for a in argv])
-        out, err = capsys.readouterr()
-        return code, out, err
-
-    return run
 
 
 def _dead_url() -> str:

@@ -5,10 +5,8 @@ from __future__ import annotations
 
 import json
 
-import pytest
 from fake_models import FakeModelServer
 
-from cando_sim.cli import main
 from cando_sim.evaluation.reproduce import GRID, paper_numbers
 from cando_sim.evaluation.store import ResultStore
 
@@ -16,16 +14,6 @@ from cando_sim.evaluation.store import ResultStore
 SCENES = "cando/1,cando/19,cando/17,cando/4"
 #: A RAP search of one iteration, one step deep, one candidate: a handful of calls per scene.
 SMALL_RAP = ("--option", "iterations=1", "--option", "depth=1", "--option", "width=1")
-
-
-@pytest.fixture
-def cando(capsys):
-    def run(*argv):
-        code = main([str(a) for a in argv])
-        out, err = capsys.readouterr()
-        return code, out, err
-
-    return run
 
 
 def test_the_paper_numbers_name_their_figure_or_table_and_cells():

@@ -211,6 +211,7 @@ class _Scan:
                 self.frame_places.setdefault(int(m.geom_bodyid[physics.bind(g).element_id]), set()).add(loc)
         self.pads = {int(physics.bind(g).element_id) for g in world.robot.pad_geoms}
         self.floor = {g for g in range(m.ngeom) if m.geom_type[g] == 0}  # planes
+        self._touched: dict[str, list[str]] = {}  # touched_places, per object
         # Per object: (other geom, normal pointing from the other geom to the object).
         self.contacts: dict[str, list[tuple[int, np.ndarray]]] = {o: [] for o in world.objects}
         for c in d.contact[: d.ncon]:
@@ -285,7 +286,9 @@ class _Scan:
 
     def touched_places(self, o: str) -> list[str]:
         """The places an object touches: a board touches its shelves, a wall its fixture."""
-        out = []
+        if o in self._touched:
+            return self._touched[o]
+        out = self._touched[o] = []
         for g, _ in self.contacts[o]:
             body = int(self.m.geom_bodyid[g])
             if body in self.body_obj:
@@ -380,7 +383,7 @@ def read_state(world, physics, facts: WorldFacts | None = None) -> PhysicalState
             elif any(p != loc for p in scan.touched_places(o) if scan.face_contact(o, p)):
                 rest = next(p for p in scan.touched_places(o) if p != loc and scan.face_contact(o, p))
                 verdict = (False, f"resting on {rest}, not hanging on {loc}")
-            elif not face_region_contains(place.region, c):
+            elif not place.region.contains(c, below=place.region.half[2]):
                 verdict = (False, f"touching {loc} but not hanging in front of it")
             else:
                 verdict = (True, f"hanging on {loc}")
@@ -511,8 +514,3 @@ def read_state(world, physics, facts: WorldFacts | None = None) -> PhysicalState
         reasons=reasons,
         flags=frozenset(flags),
     )
-
-
-def face_region_contains(region: Region, point) -> bool:
-    """Whether a point lies in a region's box (a hanging place's region)."""
-    return region.contains(np.asarray(point), margin=0.0, below=region.half[2])

@@ -194,11 +194,6 @@ class Episode:
         self.symbolic_failed: int | None = None  # index of the first symbolically inapplicable action
         self.ended = False  # done() was executed
 
-    @property
-    def facts(self):
-        """The facts with no physical carrier, as the primitives recorded them."""
-        return self.ctrl.facts
-
     def settle(self) -> float:
         """Lets the world come to rest before a check (bounded by ``SETTLE_MAX_S``); returns the seconds."""
         return self.ctrl.settle(SETTLE_MAX_S, quiet_s=SETTLE_QUIET_S)
