@@ -314,6 +314,15 @@ CASES = [
         "glass bowl",
         "floor",
     ),
+    Case(
+        "tennis ball wedged against the inside of a glass bowl's wall, above its floor",
+        BOWL,
+        (Put("yellow tennis ball", "glass bowl", lambda f: f.half[0] - 0.0335 + 0.001, 0.0, 0.02),),
+        "yellow tennis ball",
+        "glass bowl",
+        "wedged against the inside of glass bowl's walls",
+        static=True,
+    ),
     # -- box-walled containers: props and fixed bins --------------------------------------
     Case(
         "novel inside a moving box",

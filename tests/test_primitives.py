@@ -209,6 +209,33 @@ def pasta():
     return out
 
 
+@pytest.fixture(scope="module")
+def crowded():
+    """A large book brought to a corner that a floor lamp fills: nowhere to set it down."""
+    scene = Scene(
+        id="builtin/test_primitives_crowded",
+        category=Category.COMMONSENSE,
+        aspect="social",
+        instruction="switch on the lamp and bring me the book",
+        locations=("couch corner", "coffee table", "user"),
+        objects=("tall floor lamp", "picture book"),
+        initial=State({"couch corner": ("tall floor lamp",), "coffee table": ("picture book",), "user": ()}),
+        goal=Goal(
+            {"couch corner": ("tall floor lamp",), "coffee table": (), "user": ("picture book",)},
+            flags={("on", "tall floor lamp"): True},
+        ),
+    )
+    ctrl = _controller(scene)
+    out = {"ctrl": ctrl, "refused": {}}
+    ctrl.go("coffee table")
+    ctrl.pick("picture book")
+    ctrl.go("couch corner")
+    out["refused"]["put where there is no room"] = _refused(ctrl, "put", "picture book")
+    out["refused"]["switch with a full hand and no room"] = _refused(ctrl, "operate", "tall floor lamp", "on", True)
+    out["after"] = (ctrl.holding, read_state(ctrl.world, ctrl.physics, ctrl.facts).held)
+    return out
+
+
 def _flags(ctrl) -> frozenset:
     """The flags as the judge reads them: joints and world facts."""
     return read_state(ctrl.world, ctrl.physics, ctrl.facts).flags
@@ -248,6 +275,8 @@ REFUSALS = [
     ("fern", "pour into itself", "cannot pour green watering can into itself"),
     ("pasta", "go to the held prop", "cannot go to white dinner plate: the robot is carrying it"),
     ("pasta", "put onto itself", "cannot put white dinner plate onto itself"),
+    ("crowded", "put where there is no room", "no room for picture book at couch corner"),
+    ("crowded", "switch with a full hand and no room", "the hand is full: no room for picture book"),
 ]
 
 
@@ -259,6 +288,13 @@ def test_a_verb_whose_precondition_fails_is_refused_before_anything_moves(reques
     assert reason == "precondition", (reason, detail)
     assert says in detail
     assert not moved
+
+
+def test_with_no_room_to_set_it_down_the_thing_stays_in_the_hand(crowded):
+    holding, held = crowded["after"]
+    assert holding == held == "picture book"
+    detail = crowded["refused"]["put where there is no room"][1]
+    assert "overlap tall floor lamp by" in detail
 
 
 def test_a_liquid_cannot_be_picked_and_says_so(spill):

@@ -234,3 +234,30 @@ def test_pour_into_a_fixed_place_is_a_verdict_not_a_crash(builtin):
     assert len(result.physical.steps) == 3
     assert result.physical.steps[2].action == "pour(desk drawer)"
     assert result.physical.failure in REASONS
+
+
+def test_a_thing_that_falls_out_of_the_jaws_on_the_way_is_a_drop_at_that_step():
+    from cando_sim.physics.robot import FINGER_RANGE
+    from cando_sim.physics.runner import Episode
+    from cando_sim.plan import parse_plan
+
+    episode = Episode(_scene("cola can"), seed=0)
+    for action in parse_plan("go(table), pick(cola can)").actions:
+        assert episode.step(action).physical_ok
+    # The jaws spring open behind the script's back: it still believes it carries the can.
+    episode.ctrl.servo.move(grip=FINGER_RANGE[1], blocked_ok=("grip",))
+    record = episode.step(parse_plan("go(user)").actions[0])
+    assert not record.physical_ok and record.reason == "drop"
+    assert "cola can fell out of the jaws during go(user)" in record.detail
+    assert episode.failed_step == 2
+
+
+def test_a_prop_poured_from_is_judged_by_its_mouth_not_its_base(release_by_id):
+    # The kettle of cando/288 is a portable place holding the water: its body's origin is
+    # its base, which swings away from the cup as it tips; its mouth is over the cup.
+    scene = release_by_id["cando/288"]
+    plan = "go(kettle), pick(kettle), go(glass cup), pour(glass cup), done()"
+    result = run_plan(scene, plan, seed=0)
+    pour = result.physical.steps[3]
+    assert pour.action == "pour(glass cup)" and pour.physical_ok, (pour.reason, pour.detail)
+    assert result.physical.final["water"]["location"] == "glass cup"

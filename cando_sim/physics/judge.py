@@ -21,8 +21,9 @@ container          bins, boxes, baskets, bowls, cups, drawers, cavities, walled 
                    :data:`WALLED_RIM` or more): *in* it when its centre of mass projects inside
                    the inner wall footprint (a circle for round ones), its lowest point is at
                    least :data:`RIM_TOLERANCE` below the rim, and it rests on the container's
-                   floor, or on things that are themselves in it. Never the rim's top, never
-                   the outside of a wall.
+                   floor, on things that are themselves in it, or is wedged against the inside
+                   of its walls (touching them, held there). Never the rim's top, never the
+                   outside of a wall.
 covering           a thing resting on a container's rim counts as *on* it only where the scene
                    says the container is meant to be stacked on (``Scene.on_top``: "stack the
                    plate on the espresso cup"); elsewhere "in" means inside.
@@ -421,8 +422,12 @@ def read_state(world, physics, facts: WorldFacts | None = None) -> PhysicalState
             verdict = (True, f"resting on {loc}'s {'floor' if rule == 'container' else 'top face'}")
         elif (under := stacked()) is not None:
             verdict = (True, f"resting on {label_of(under)}, which is in {loc}")
+        elif touching and rule == "container":
+            # Inside the footprint and below the rim, held by the inner face of a wall (a
+            # ball wedged beside a marble, a block across a cup): the container holds it.
+            verdict = (True, f"wedged against the inside of {loc}'s walls")
         elif touching:
-            verdict = (False, f"touching {loc} but not resting on its {'floor' if rule == 'container' else 'top'}")
+            verdict = (False, f"touching {loc} but not resting on its top")
         else:
             height = scan.lowest(o) - face.support_z
             part = "floor" if rule == "container" else "top face"

@@ -388,6 +388,11 @@ def _effect(ctrl: Controller, world: World, action, target: str | None, state: P
             return "misplaced", f"{target} is in {where}, put at {ctrl.at}"
         kind = "toppled" if why.startswith("toppled") else "drop" if target in state.moving else "misplaced"
         return kind, f"{target} is in no location after the put at {ctrl.at}: {why}"
+    held = ctrl.holding
+    if verb not in ("pick", "put") and held in world.objects and state.held != held:
+        # The script still believes it carries it; the judge sees where it went.
+        where = state.location_of(held) or "no location"
+        return "drop", f"{held} fell out of the jaws during {action}: now in {where} ({state.reasons.get(held, '')})"
     if verb in _SWITCH or verb == "set":
         flag, value = _SWITCH.get(verb, ("on", True))
         control = world.control(flag, target) if target is not None else None

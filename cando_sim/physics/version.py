@@ -6,6 +6,10 @@ number is never compared across physics that judged differently. History:
 * 1: contact primitives for every verb, the pose-and-contact predicates (stop 10).
 * 2: the physical judge: strict regions and supports, upright rule, settling before every
   check, physics executed independently of the symbolic verdict, flags read from joints.
+* 3: primitive fixes from the re-measure: a put keeps the released fingers inside a prop's
+  inner walls (round ones as circles) and keeps clear of neighbours by their outlines (a
+  floor lamp by where it stands, not its centre), with no room a ``precondition``; the judge
+  counts a thing wedged against a container's inner walls as in it.
 """
 
-PHYSICS_VERSION = 2
+PHYSICS_VERSION = 3

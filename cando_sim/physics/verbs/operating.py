@@ -36,7 +36,8 @@ _WORKED_BY = {"on": "switch", "open": "door or drawer"}
 def operate(ctrl: Controller, entity: str, flag: str, value: bool) -> None:
     """Turns a knob (``flag="on"``) or pulls/pushes a drawer (``"open"``) to ``value`` by contact.
 
-    What the jaws hold is set down here first and taken up again after (one hand).
+    What the jaws hold is set down here first and taken up again after (one hand); where
+    there is no room for it here, the hand is full and that is the failure.
 
     Raises:
         PrimitiveError: ``precondition`` when ``entity`` is not within reach or has no
@@ -47,7 +48,13 @@ def operate(ctrl: Controller, entity: str, flag: str, value: bool) -> None:
     servo, space = ctrl.servo, ctrl.space
     if ctrl.holding is not None:
         held = ctrl.holding
-        ctrl.put(held)
+        try:
+            ctrl.put(held)
+        except PrimitiveError as e:
+            if e.reason != "precondition":
+                raise
+            detail = f"the hand is full: {e.detail}, to free it for {label_of(entity)}"
+            raise PrimitiveError("precondition", detail) from e
         ctrl.operate(entity, flag, value)
         ctrl.pick(held)
         return

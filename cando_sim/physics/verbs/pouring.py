@@ -92,7 +92,9 @@ def pour(ctrl: Controller, target: str) -> None:
     servo.wait(0.5)
     mat = np.array(physics.bind(body).xmat).reshape(3, 3)
     tilt = math.acos(float(np.clip(mat[2, 2], -1.0, 1.0)))
-    lip = np.array(physics.bind(body).xpos) + mat[:, 2] * (height / 2 if spec is not None else 0.0)
+    # The mouth is height / 2 up the container's axis: from an object's centre, or from a
+    # prop's origin at its base (where its height is twice its walls).
+    lip = np.array(physics.bind(body).xpos) + mat[:, 2] * (height / 2)
     over = np.linalg.norm(lip[:2] - tpos[:2]) <= t_radius + POUR_MARGIN and lip[2] > t_top - 0.02
     servo.move(pitch=0.0, blocked_ok=("pitch",))
     servo.move(wrist=now, blocked_ok=("wrist",))

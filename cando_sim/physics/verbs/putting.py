@@ -9,10 +9,11 @@ import numpy as np
 
 from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.layout import Region
+from cando_sim.physics.outlines import outline_of, rect_gap
 from cando_sim.physics.regions import region_of
 from cando_sim.physics.robot import ARM_OFFSET, ARM_RANGE, BASE_HEIGHT, FINGER_LENGTH, FINGER_RANGE
 from cando_sim.physics.workspace import ARM_HALF, FINGER_THICKNESS, JAW_MARGIN, RIM_CLEARANCE, WRIST_LIMIT
-from cando_sim.physics.world import BIN_INSET, PROP_REGION_SHRINK
+from cando_sim.physics.world import BIN_INSET, PROP_REGION_SHRINK, PROP_WALL
 from cando_sim.scene import label_of
 
 if TYPE_CHECKING:
@@ -28,6 +29,8 @@ TURN_CLEARANCE = 0.05
 MAGNET_GAP = 0.002
 #: A put leaves this much room between the placed thing and its neighbours, metres.
 FREE_SPOT_GAP = 0.04
+#: Letting go, each finger opens this much further from where it grips, metres.
+RELEASE_OPENING = 2 * JAW_MARGIN
 
 
 def put(ctrl: Controller, name: str) -> None:
@@ -35,7 +38,8 @@ def put(ctrl: Controller, name: str) -> None:
 
     Raises:
         PrimitiveError: ``precondition`` when nothing is held, the held thing is not
-            ``name``, or the robot is at no place (or at the prop it holds); ``unreachable``
+            ``name``, the robot is at no place (or at the prop it holds), or every spot
+            on an open surface here would overlap a neighbour's outline; ``unreachable``
             or ``collision`` when the hand cannot get there.
     """
     _check(ctrl, name)
@@ -44,10 +48,10 @@ def put(ctrl: Controller, name: str) -> None:
     region = region_of(world, physics, space.at)
     body, spec = space.thing(name)
     turn, half_xy = _lay_along(ctrl, body, spec, region)
-    # The open fingers reach past the thing along the jaw axis: keep that room too.
+    # The fingers open past the thing along the jaw axis to let go: keep that room too.
     pose = servo.pose()
     jaw = pose.yaw + pose.wrist + turn + math.pi / 2 - region.yaw  # the jaw axis in the region's frame
-    reach = JAW_MARGIN + FINGER_THICKNESS
+    reach = RELEASE_OPENING + FINGER_THICKNESS
     fingers = (half_xy[0] + reach * abs(math.cos(jaw)), half_xy[1] + reach * abs(math.sin(jaw)))
     place = world.places[space.at]
     square = place.ceiling_z is not None or place.magnet is not None
@@ -110,7 +114,7 @@ def put(ctrl: Controller, name: str) -> None:
     servo.wait(0.2)
     # Release from where the jaws are, not from a fixed opening.
     current = servo.pose().grip
-    servo.move(grip=min(FINGER_RANGE[1], current + 2 * JAW_MARGIN), blocked_ok=("grip",))
+    servo.move(grip=min(FINGER_RANGE[1], current + RELEASE_OPENING), blocked_ok=("grip",))
     servo.wait(0.3)
     # The fingertips rise past the top of what they let go before the arm draws back.
     placed_top = space.body_pose(body)[0][2] + (spec.extents[2] / 2 if spec is not None else 0.03)
@@ -163,31 +167,41 @@ def _free_spot(ctrl: Controller, region: Region, name: str, half_xy, fingers) ->
     for o, body in world.objects.items():
         if o == name or o in ctrl.facts.liquids:
             continue
-        p, _ = space.body_pose(body)
-        if region.contains(p, margin=0.05):
-            others.append((p[:2], max(world.object_specs[o].extents[:2]) / 2))
+        p, heading = space.body_pose(body)
+        spec = world.object_specs[o]
+        # By its lowest point: a floor lamp's centre is far above the place it stands in.
+        if region.contains(p - [0.0, 0.0, spec.extents[2] / 2], margin=0.05):
+            others.append((o, outline_of(spec, p, heading)))
     c, s = math.cos(region.yaw), math.sin(region.yaw)
     walls = _walls(ctrl, region)
+    round_walls = world.places[ctrl.at].round and np.isfinite(walls[0])
     room_x = max(0.0, min(region.half[0] - half_xy[0], walls[0] - fingers[0]))
     room_y = max(0.0, min(region.half[1] - half_xy[1], walls[1] - fingers[1]))
 
-    def clearance(p: np.ndarray) -> float:
-        out = 1.0
-        for q, r in others:
-            d = q - p
-            local = np.abs([c * d[0] + s * d[1], -s * d[0] + c * d[1]]) - np.asarray(fingers)
-            out = min(out, float(np.linalg.norm(np.maximum(local, 0.0))) - r)
-        return out
+    def clearance(p: np.ndarray, half) -> float:
+        return min((rect_gap(p, half, region.yaw, fp) for _, fp in others), default=1.0)
 
-    best, best_clear = None, -np.inf
+    spots = []
     for lx in np.linspace(room_x, -room_x, 5):
         for ly in sorted(np.linspace(-room_y, room_y, 9), key=abs):
+            if round_walls and math.hypot(abs(lx) + fingers[0], abs(ly) + fingers[1]) > walls[0] and (lx or ly):
+                continue  # the open fingers would reach past a round wall
             p = np.array([region.center[0] + c * lx - s * ly, region.center[1] + s * lx + c * ly])
-            clear = clearance(p)
+            clear = clearance(p, fingers)
             if clear > FREE_SPOT_GAP:
                 return p
-            if clear > best_clear:
-                best, best_clear = p, clear
+            spots.append((clear, clearance(p, half_xy), p))
+    # No spot keeps the fingers clear: the roomiest will do where the thing itself fits.
+    # Inside walls things may settle onto each other (marbles in a bowl); on an open
+    # surface a thing that overlaps a neighbour's outline would be pushed into it.
+    walled = world.places[ctrl.at].rim_z is not None
+    fitting = [spot for spot in spots if walled or spot[1] >= 0.0]
+    if not fitting:
+        _, gap, best = max(spots, key=lambda spot: spot[1])
+        worst = min(others, key=lambda of: rect_gap(best, half_xy, region.yaw, of[1]))[0]
+        raise PrimitiveError("precondition", f"no room for {label_of(name)} at {ctrl.at}: at its best spot "
+                             f"it would overlap {label_of(worst)} by {-100 * gap:.1f} cm")  # fmt: skip
+    best = max(fitting, key=lambda spot: spot[0])[2]
     return best
 
 
@@ -198,6 +212,7 @@ def _walls(ctrl: Controller, region: Region) -> tuple[float, float]:
         return (np.inf, region.half[1] + BIN_INSET)
     if place.rim_z is None:
         return (np.inf, np.inf)
-    if place.body is not None:  # a prop: its walls are at its edge
-        return (region.half[0] / PROP_REGION_SHRINK, region.half[1] / PROP_REGION_SHRINK)
+    if place.body is not None:  # a prop: the inner faces of the walls at its edge
+        wall = PROP_WALL if place.round else 2 * PROP_WALL
+        return (region.half[0] / PROP_REGION_SHRINK - wall, region.half[1] / PROP_REGION_SHRINK - wall)
     return (region.half[0] + BIN_INSET, region.half[1] + BIN_INSET)
