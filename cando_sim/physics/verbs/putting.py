@@ -9,6 +9,7 @@ import numpy as np
 
 from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.layout import Region
+from cando_sim.physics.motion import DROP_INTO_MAX
 from cando_sim.physics.outlines import outline_of, rect_gap
 from cando_sim.physics.regions import region_of
 from cando_sim.physics.robot import ARM_OFFSET, ARM_RANGE, BASE_HEIGHT, FINGER_LENGTH, FINGER_RANGE
@@ -39,7 +40,8 @@ def put(ctrl: Controller, name: str) -> None:
     Raises:
         PrimitiveError: ``precondition`` when nothing is held, the held thing is not
             ``name``, the robot is at no place (or at the prop it holds), or every spot
-            on an open surface here would overlap a neighbour's outline; ``unreachable``
+            on an open surface here would overlap the outline of a neighbour standing
+            more than ``DROP_INTO_MAX`` above it; ``unreachable``
             or ``collision`` when the hand cannot get there.
     """
     _check(ctrl, name)
@@ -171,15 +173,16 @@ def _free_spot(ctrl: Controller, region: Region, name: str, half_xy, fingers) ->
         spec = world.object_specs[o]
         # By its lowest point: a floor lamp's centre is far above the place it stands in.
         if region.contains(p - [0.0, 0.0, spec.extents[2] / 2], margin=0.05):
-            others.append((o, outline_of(spec, p, heading)))
+            tall = p[2] + spec.extents[2] / 2 - region.center[2] > DROP_INTO_MAX
+            others.append((o, outline_of(spec, p, heading), tall))
     c, s = math.cos(region.yaw), math.sin(region.yaw)
     walls = _walls(ctrl, region)
     round_walls = world.places[ctrl.at].round and np.isfinite(walls[0])
     room_x = max(0.0, min(region.half[0] - half_xy[0], walls[0] - fingers[0]))
     room_y = max(0.0, min(region.half[1] - half_xy[1], walls[1] - fingers[1]))
 
-    def clearance(p: np.ndarray, half) -> float:
-        return min((rect_gap(p, half, region.yaw, fp) for _, fp in others), default=1.0)
+    def clearance(p: np.ndarray, half, *, tall_only: bool = False) -> float:
+        return min((rect_gap(p, half, region.yaw, fp) for _, fp, tall in others if tall or not tall_only), default=1.0)
 
     spots = []
     for lx in np.linspace(room_x, -room_x, 5):
@@ -190,15 +193,17 @@ def _free_spot(ctrl: Controller, region: Region, name: str, half_xy, fingers) ->
             clear = clearance(p, fingers)
             if clear > FREE_SPOT_GAP:
                 return p
-            spots.append((clear, clearance(p, half_xy), p))
+            spots.append((clear, clearance(p, half_xy, tall_only=True), p))
     # No spot keeps the fingers clear: the roomiest will do where the thing itself fits.
-    # Inside walls things may settle onto each other (marbles in a bowl); on an open
-    # surface a thing that overlaps a neighbour's outline would be pushed into it.
+    # Inside walls things may settle onto each other (marbles in a bowl). On an open
+    # surface a thing may come down partly on a low neighbour (the hand lets go where it
+    # stops, up to DROP_INTO_MAX short), but one that overlaps a taller neighbour's
+    # outline (a television, a floor lamp) would be driven into it: there is no room.
     walled = world.places[ctrl.at].rim_z is not None
     fitting = [spot for spot in spots if walled or spot[1] >= 0.0]
     if not fitting:
         _, gap, best = max(spots, key=lambda spot: spot[1])
-        worst = min(others, key=lambda of: rect_gap(best, half_xy, region.yaw, of[1]))[0]
+        worst = min((of for of in others if of[2]), key=lambda of: rect_gap(best, half_xy, region.yaw, of[1]))[0]
         raise PrimitiveError("precondition", f"no room for {label_of(name)} at {ctrl.at}: at its best spot "
                              f"it would overlap {label_of(worst)} by {-100 * gap:.1f} cm")  # fmt: skip
     best = max(fitting, key=lambda spot: spot[0])[2]
