@@ -1,8 +1,11 @@
-"""Our own scenes: one YAML file per scene in ``scenes/``, checked against ``scenes/schema.json``.
+"""Scene files (format ``cando-scene/1``): ours in ``scenes/``, and the user's anywhere.
 
-The format (``cando-scene/1``) is documented in the README and by the schema itself.
-A file that does not validate raises :class:`~cando_sim.scene.SceneError` naming the
-file and the field; :func:`load_builtin` collects those errors and loads the rest.
+Every file is checked against the schema that ships with the package (``scenes/schema.json``),
+never one beside the file. A file in ``scenes/`` becomes ``builtin/<name>``; any other
+file is a user scene (:mod:`cando_sim.user_scenes`): ``user/<file stem>``, or the ``id``
+the file gives. A file that does not validate raises :class:`~cando_sim.scene.SceneError`
+naming the file and the field; :func:`load_builtin` collects those errors and loads the
+rest, and :func:`scene_problems` lists every problem of one file (``cando scene check``).
 """
 
 from __future__ import annotations
@@ -21,16 +24,28 @@ from cando_sim.release.overlay import parse_fact
 from cando_sim.resources import scenes_dir
 from cando_sim.scene import Category, Goal, Scene, SceneError, State, assign_goal, index_instances, label_of
 
-__all__ = ["BuiltinLoad", "load_builtin", "load_scene_file", "schema"]
+__all__ = [
+    "SUFFIXES",
+    "RESERVED_SOURCES",
+    "BuiltinLoad",
+    "load_builtin",
+    "load_scene_file",
+    "read_scene_data",
+    "scene_problems",
+    "schema",
+]
 
-_SUFFIXES = (".yaml", ".yml", ".json")
+#: What a scene file's name ends with.
+SUFFIXES = (".yaml", ".yml", ".json")
+#: Id prefixes a user scene may not take: its scenes stand beside these, never in their place.
+RESERVED_SOURCES = ("builtin", "cando")
 #: Keys whose names are locations (the rest name objects).
 _PLACE_KEYS = ("portable", "heaters", "on_top")
 
 
 @functools.cache
 def schema() -> dict:
-    """The published JSON Schema of the scene format."""
+    """The published JSON Schema of the scene format (the package's own)."""
     return json.loads((scenes_dir() / "schema.json").read_text(encoding="utf-8"))
 
 
@@ -47,41 +62,55 @@ def _field(err: jsonschema.ValidationError) -> str:
     return "/".join(str(p) for p in err.absolute_path) or "(top level)"
 
 
-def load_scene_file(path: str | Path) -> Scene:
-    """Reads and validates one scene file.
+def read_scene_data(path: str | Path) -> tuple[str, object]:
+    """A scene file's text and parsed content, not yet checked.
 
     Raises:
-        SceneError: naming the file and the field at fault.
+        SceneError: for a file that cannot be read or is not YAML (JSON for ``.json``).
     """
     path = Path(path)
-    src = str(path)
     try:
         text = path.read_text(encoding="utf-8")
-        data = json.loads(text) if path.suffix == ".json" else yaml.safe_load(text)
+        return text, json.loads(text) if path.suffix == ".json" else yaml.safe_load(text)
     except (OSError, UnicodeDecodeError) as err:
-        raise SceneError(f"cannot read: {err}", source=src) from None
+        raise SceneError(f"cannot read: {getattr(err, 'strerror', None) or err}", source=str(path)) from None
     except (yaml.YAMLError, json.JSONDecodeError) as err:
-        raise SceneError(f"not valid {'JSON' if path.suffix == '.json' else 'YAML'}: {err}", source=src) from None
+        kind = "JSON" if path.suffix == ".json" else "YAML"
+        raise SceneError(f"not valid {kind}: {err}", source=str(path)) from None
+
+
+def scene_problems(data: object, path: str | Path, *, user: bool) -> tuple[Scene | None, list[SceneError]]:
+    """Every problem of a scene file's content: all schema errors, else every check that can run.
+
+    Returns:
+        The scene (None when any problem was found) and the problems, each naming its field.
+    """
+    path = Path(path)
+    src = str(path.resolve()) if user else str(path)
     validator = jsonschema.Draft202012Validator(schema())
     errors = sorted(validator.iter_errors(data), key=lambda e: list(e.absolute_path))
     if errors:
-        first = errors[0]
-        more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
-        raise SceneError(first.message + more, source=src, field=_field(first))
+        return None, [SceneError(e.message, source=src, field=_field(e)) for e in errors]
+    problems: list[SceneError] = []
+
+    def problem(message, field):
+        problems.append(SceneError(message, source=src, field=field))
+
     if data["name"] != path.stem:
-        raise SceneError(f"name {data['name']!r} differs from the file name {path.stem!r}", source=src, field="name")
+        problem(f"name {data['name']!r} differs from the file name {path.stem!r}", "name")
+    scene_id = _scene_id(data, path, user=user, problem=problem)
 
     initial = {names.normalise(k): [names.normalise(o) for o in v] for k, v in data["initial"].items()}
     goal = {names.normalise(k): [names.normalise(o) for o in v] for k, v in data["goal"].items()}
-    if set(goal) != set(initial):
-        raise SceneError(
-            f"goal locations {sorted(goal)} differ from initial locations {sorted(initial)}", source=src, field="goal"
-        )
     ids = dict(zip(initial, index_instances(initial.values()), strict=True))
-    try:
-        goal_ids = assign_goal(ids, goal)
-    except ValueError as err:
-        raise SceneError(str(err), source=src, field="goal") from None
+    goal_ids = None
+    if set(goal) != set(initial):
+        problem(f"goal locations {sorted(goal)} differ from initial locations {sorted(initial)}", "goal")
+    else:
+        try:
+            goal_ids = assign_goal(ids, goal)
+        except ValueError as err:
+            problem(str(err), "goal")
     objects = tuple(o for group in ids.values() for o in group)
     labels = {label_of(o) for o in objects}
 
@@ -91,7 +120,7 @@ def load_scene_file(path: str | Path) -> Scene:
             try:
                 out.append(parse_fact(text))
             except ValueError as err:
-                raise SceneError(str(err), source=src, field=f"flags/{key}/{i}") from None
+                problem(str(err), f"flags/{key}/{i}")
         return out
 
     def resolve_names(key, pool, default):
@@ -101,13 +130,24 @@ def load_scene_file(path: str | Path) -> Scene:
         given = [names.normalise(n) for n in given]
         bad = sorted(set(given) - set(pool) - labels if key not in _PLACE_KEYS else set(given) - set(pool))
         if bad:
-            raise SceneError(f"unknown names {bad}", source=src, field=key)
+            problem(f"unknown names {bad}", key)
         return frozenset(o for o in pool if o in given or label_of(o) in given)
 
+    plan = None
     try:
         plan = parse_plan(data["plan"])
     except PlanParseError as err:
-        raise SceneError(str(err), source=src, field="plan") from None
+        problem(str(err), "plan")
+    initial_facts, goal_facts = facts("initial"), facts("goal")
+    overrides = {
+        "portable": resolve_names("portable", initial, [loc for loc in initial if names.is_portable_location(loc)]),
+        "spills": resolve_names("spills", objects, [o for o in objects if names.is_spill(label_of(o))]),
+        "tools": resolve_names("tools", objects, [o for o in objects if names.is_wiping_tool(label_of(o))]),
+        "heaters": resolve_names("heaters", initial, [loc for loc in initial if names.is_heater(loc)]),
+        "on_top": resolve_names("on_top", initial, []),
+    }
+    if problems:
+        return None, problems
 
     tags = set(data.get("tags", []))
     if data.get("physics"):
@@ -115,7 +155,7 @@ def load_scene_file(path: str | Path) -> Scene:
     if data.get("refusal"):
         tags.add("refusal")
     scene = Scene(
-        id=f"builtin/{data['name']}",
+        id=scene_id,
         category=Category(data["category"]),
         aspect=data["aspect"],
         instruction=data["instruction"].strip(),
@@ -123,29 +163,58 @@ def load_scene_file(path: str | Path) -> Scene:
         objects=objects,
         initial=State(
             contents={k: tuple(v) for k, v in ids.items()},
-            flags=frozenset((f, n) for f, n, v in facts("initial") if v),
+            flags=frozenset((f, n) for f, n, v in initial_facts if v),
         ),
-        goal=Goal(contents={k: tuple(v) for k, v in goal_ids.items()}, flags={(f, n): v for f, n, v in facts("goal")}),
-        portable=resolve_names("portable", initial, [loc for loc in initial if names.is_portable_location(loc)]),
-        spills=resolve_names("spills", objects, [o for o in objects if names.is_spill(label_of(o))]),
-        tools=resolve_names("tools", objects, [o for o in objects if names.is_wiping_tool(label_of(o))]),
-        heaters=resolve_names("heaters", initial, [loc for loc in initial if names.is_heater(loc)]),
-        on_top=resolve_names("on_top", initial, []),
+        goal=Goal(contents={k: tuple(v) for k, v in goal_ids.items()}, flags={(f, n): v for f, n, v in goal_facts}),
+        **overrides,
         reference_plan=plan,
         tags=frozenset(tags),
         expected_physical_failure=(data.get("physics") or {}).get("why"),
         raw_aspect=f"{data['category']}/{data['aspect']}",
         source_ref=src,
     )
-    scene.validate()
+    try:
+        scene.validate()
+    except SceneError as err:
+        return None, [err]
+    return scene, []
+
+
+def _scene_id(data: dict, path: Path, *, user: bool, problem) -> str:
+    """``builtin/<name>`` for ours; a user scene's ``id``, else ``user/<file stem>``."""
+    given = data.get("id")
+    if not user:
+        if given is not None:
+            problem("only a scene file outside scenes/ may set id; ours are builtin/<name>", "id")
+        return f"builtin/{data['name']}"
+    if given is None:
+        return f"user/{path.stem}"
+    if given.split("/", 1)[0] in RESERVED_SOURCES:
+        problem(f"id {given!r} takes a reserved prefix ({', '.join(RESERVED_SOURCES)}); "
+                "user scenes stand beside those, e.g. user/" + given.split("/", 1)[1], "id")  # fmt: skip
+    return given
+
+
+def load_scene_file(path: str | Path, *, user: bool = False) -> Scene:
+    """Reads and validates one scene file: ours (``user=False``) or a user's.
+
+    Raises:
+        SceneError: naming the file and the field of the first problem (and how many more there are).
+    """
+    _, data = read_scene_data(path)
+    scene, problems = scene_problems(data, path, user=user)
+    if problems:
+        first = problems[0]
+        more = f" (and {len(problems) - 1} more; `cando scene check` lists them)" if len(problems) > 1 else ""
+        raise SceneError(first.detail + more, source=first.source, field=first.field)
     return scene
 
 
 def load_builtin(directory: str | Path | None = None) -> BuiltinLoad:
-    """Loads every scene file of a folder (default: the shipped ``scenes/``)."""
+    """Loads every scene file of a folder (default: the shipped ``scenes/``) as built-in scenes."""
     root = Path(directory) if directory is not None else scenes_dir()
     scenes, errors = [], []
-    for path in sorted(p for p in root.iterdir() if p.suffix in _SUFFIXES and p.name != "schema.json"):
+    for path in sorted(p for p in root.iterdir() if p.suffix in SUFFIXES and p.name != "schema.json"):
         try:
             scenes.append(load_scene_file(path))
         except SceneError as err:

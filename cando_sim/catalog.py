@@ -1,17 +1,26 @@
-"""Finding scenes by id across both sources: the Can-Do release and ``scenes/``."""
+"""Finding scenes by id across the sources: the Can-Do release, ``scenes/`` and the user's scene files.
+
+``user`` is the scenes of the paths given and of ``$CANDO_SCENES`` (:mod:`cando_sim.user_scenes`),
+always beside the built-ins; ``all`` is the three together.
+"""
 
 from __future__ import annotations
 
 import dataclasses
 import difflib
+import os
+from collections.abc import Sequence
 
 from cando_sim.builtin import load_builtin
 from cando_sim.release import load_release
 from cando_sim.scene import Scene
+from cando_sim.user_scenes import load_user_scenes
 
-__all__ = ["SceneSet", "load_scenes", "source_of", "SOURCES", "UnknownSceneError"]
+__all__ = ["SceneSet", "load_scenes", "source_of", "demonstration_sources", "SOURCES", "UnknownSceneError"]
 
-SOURCES = ("cando", "builtin", "all")
+SOURCES = ("cando", "builtin", "user", "all")
+#: Where a bare name is looked up, in order.
+_PREFIXES = ("cando", "builtin", "user")
 
 
 class UnknownSceneError(KeyError):
@@ -29,13 +38,13 @@ class SceneSet:
     errors: tuple[tuple[str, str], ...]
 
     def get(self, ref: str) -> Scene:
-        """Finds a scene by id: ``cando/12``, ``builtin/spill_cleanup``, ``12`` or ``spill_cleanup``.
+        """Finds a scene by id: ``cando/12``, ``builtin/spill_cleanup``, ``user/mine``, ``12`` or ``spill_cleanup``.
 
         Raises:
             UnknownSceneError: naming the id and suggesting close matches.
         """
         by_id = {s.id: s for s in self.scenes}
-        for candidate in (ref, f"cando/{ref}", f"builtin/{ref}"):
+        for candidate in (ref, *(f"{p}/{ref}" for p in _PREFIXES)):
             if candidate in by_id:
                 return by_id[candidate]
         close = difflib.get_close_matches(ref, list(by_id), n=3, cutoff=0.5)
@@ -44,20 +53,27 @@ class SceneSet:
 
 
 def source_of(ref: str) -> str:
-    """Which source a scene reference needs loading: ``cando/12`` or ``12`` the release, and so on."""
+    """Which source a scene id needs loading: ``cando/12`` or ``12`` the release, ``lab/x`` the user's, and so on."""
     if ref.startswith("builtin/"):
         return "builtin"
     if ref.startswith("cando/") or ref.isdigit():
         return "cando"
-    return "all"
+    return "user" if "/" in ref else "all"
 
 
-def load_scenes(source: str = "all", *, data=None) -> SceneSet:
-    """Loads the scenes of ``source`` (``cando``, ``builtin`` or ``all``).
+def demonstration_sources(scene: Scene) -> tuple[str, ...]:
+    """The sources a planner's demonstration for ``scene`` is drawn from: its own, and ours for a user scene."""
+    source = source_of(scene.id)
+    return ("builtin", "user") if source == "user" else (source,)
+
+
+def load_scenes(source: str = "all", *, data=None, user: Sequence[str | os.PathLike] = ()) -> SceneSet:
+    """Loads the scenes of ``source`` (``cando``, ``builtin``, ``user`` or ``all``).
 
     Args:
         source: which scenes.
         data: the release folder (see :func:`cando_sim.release.find_data_dir`).
+        user: user scene files and folders, before those of ``$CANDO_SCENES``.
 
     Raises:
         ValueError: for an unknown source.
@@ -75,4 +91,8 @@ def load_scenes(source: str = "all", *, data=None) -> SceneSet:
         b = load_builtin()
         scenes += b.scenes
         errors += [(e.source, str(e)) for e in b.errors]
+    if source in ("user", "all"):
+        u = load_user_scenes(user)
+        scenes += u.scenes
+        errors += [(e.source, str(e)) for e in u.errors]
     return SceneSet(tuple(scenes), tuple(errors))

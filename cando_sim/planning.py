@@ -251,15 +251,18 @@ def available_planners() -> dict[str, metadata.EntryPoint]:
 
 
 def load_planner(name: str, **options) -> Planner:
-    """Instantiates the planner registered as ``name``.
+    """Instantiates the planner ``name`` names (an installed name or ``MODULE:NAME``) with ``options``.
 
     Raises:
         KeyError: for an unknown planner; the message lists the installed ones.
     """
-    eps = available_planners()
-    if name not in eps:
-        raise KeyError(f"unknown planner {name!r}; installed: {', '.join(sorted(eps)) or 'none'}")
-    return eps[name].load()(**options)
+    from cando_sim.planners import PlannerLookupError, planner_factory
+
+    try:
+        factory = planner_factory(name)
+    except PlannerLookupError as err:
+        raise KeyError(str(err)) from None
+    return factory(**options)
 
 
 def images_for(scene: Scene, source: ImageSource | str = ImageSource.ORIGINAL, *, renderer=None) -> tuple[str, ...]:

@@ -1,8 +1,8 @@
 """Where the files that ship with cando-sim live: ``scenes/`` and ``assets/``.
 
 In a source checkout (and an editable install) they are the repository's own folders.
-A wheel installs them as data files under ``<prefix>/share/cando-sim/``. ``CANDO_SCENES``
-overrides the scenes folder.
+A wheel installs them as data files under ``<prefix>/share/cando-sim/``. (``CANDO_SCENES``
+adds user scenes beside these: :mod:`cando_sim.user_scenes`.)
 """
 
 from __future__ import annotations
@@ -40,9 +40,8 @@ def data_root() -> Path:
 
 
 def scenes_dir() -> Path:
-    """The folder of built-in scene files."""
-    override = os.environ.get("CANDO_SCENES")
-    return Path(override) if override else data_root() / "scenes"
+    """The folder of built-in scene files and of the scene schema."""
+    return data_root() / "scenes"
 
 
 def assets_dir() -> Path:

@@ -176,8 +176,8 @@ class Scene:
     """One planning problem, from the release or from ``scenes/``.
 
     Attributes:
-        id: ``cando/<row index>`` (the release table's 1-based Index) or
-            ``builtin/<name>``.
+        id: ``cando/<row index>`` (the release table's 1-based Index),
+            ``builtin/<name>``, or a user scene's (``user/<file stem>`` or the file's ``id``).
         category: commonsense, physical or safety.
         aspect: the fine aspect (``color``, ``spatial``, ``hazards``, ...).
         instruction: the user's request, without the release's ``Human:`` prefix.
@@ -201,6 +201,8 @@ class Scene:
         notes: what the importer repaired or annotated, for the record.
         raw_aspect: the aspect as written in the source (``Common_spatia``).
         source_ref: the file or release row the scene came from.
+        annotation: the key of our overlay annotation applied to this release row
+            (:mod:`cando_sim.release.overlay`), or None.
     """
 
     id: str
@@ -225,10 +227,11 @@ class Scene:
     notes: tuple[str, ...] = ()
     raw_aspect: str = ""
     source_ref: str = ""
+    annotation: str | None = None
 
     @property
     def source(self) -> str:
-        """``cando`` or ``builtin``."""
+        """The id's prefix: ``cando``, ``builtin``, or a user scene's (``user`` unless its file names another)."""
         return self.id.split("/", 1)[0]
 
     @property

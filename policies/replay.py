@@ -6,20 +6,21 @@ A record file is JSON Lines, one object per line::
 
 ``scene`` and ``output`` are required (``output`` may be null for a call that failed,
 with the reason in ``error``); ``planner`` and ``seed`` are optional. Blank lines and
-lines starting with ``#`` are skipped.
+lines starting with ``#`` are skipped (:func:`cando_sim.jsonl.read_jsonl`, the reader
+``cando eval --plans`` uses for exact plan text).
 
 Each answer is read with the parsing the live planner uses: NeuroGround answers go
 through :func:`policies.neuroground.ground_answer` again (so the engine re-plans on the
-recorded states), every other answer through :func:`policies.parsing.parse_plan_output`.
+recorded states), every other answer through :func:`cando_sim.answers.parse_plan_output`.
 """
 
 from __future__ import annotations
 
 import dataclasses
-import json
 from pathlib import Path
 from typing import Any
 
+from cando_sim.jsonl import JsonlError, read_jsonl
 from cando_sim.planning import PlannerOutput, PlanningTask
 from cando_sim.scene import Scene
 from policies.neuroground import ground_answer
@@ -64,19 +65,9 @@ def read_records(path: str | Path) -> list[Record]:
         FileNotFoundError: when the file does not exist.
         ReplayError: for a line that is not a JSON object with the required fields.
     """
-    path = Path(path)
     records = []
-    with path.open(encoding="utf-8") as fh:
-        for lineno, line in enumerate(fh, 1):
-            where = f"{path}:{lineno}"
-            if not line.strip() or line.lstrip().startswith("#"):
-                continue
-            try:
-                data = json.loads(line)
-            except json.JSONDecodeError as err:
-                raise ReplayError(f"{where}: not JSON: {err.msg} (column {err.colno})") from None
-            if not isinstance(data, dict):
-                raise ReplayError(f"{where}: expected a JSON object, got {type(data).__name__}")
+    try:
+        for where, data in read_jsonl(path):
             if not isinstance(data.get("scene"), str):
                 raise ReplayError(f"{where}: field 'scene' must be a string scene id such as 'cando/12'")
             if "output" not in data or not isinstance(data["output"], str | None):
@@ -87,6 +78,8 @@ def read_records(path: str | Path) -> list[Record]:
             records.append(
                 Record(data["scene"], data.get("planner"), data["output"], data.get("seed"), data.get("error"), where)
             )
+    except JsonlError as err:
+        raise ReplayError(str(err)) from None
     return records
 
 

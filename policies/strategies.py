@@ -1,7 +1,7 @@
 """One-pass prompting strategies: direct planning and chain-of-thought.
 
 Both send :func:`policies.prompts.build_messages` to the model once and read the plan
-with :func:`policies.parsing.parse_plan_output`. A failed call (:class:`ModelError`)
+with :func:`cando_sim.answers.parse_plan_output`. A failed call (:class:`ModelError`)
 or an answer without a plan becomes :meth:`PlannerOutput.failure` with the reason and
 the raw answer; a planner never raises on what a model returns. A failed call is marked
 ``meta["model_error"]``, so a sweep records it as a run error, not as an invalid plan.

@@ -8,6 +8,7 @@ no warning at all.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import re
 import subprocess
@@ -207,6 +208,28 @@ def test_render_returns_the_overview_in_rgb_array_mode():
     env.close()
 
 
+def test_human_rendering_is_refused_when_the_env_is_made():
+    # gymnasium.make would wrap the env in a pygame window that fails only at the first reset.
+    with pytest.raises(ValueError, match=r"render_mode 'human': CanDo-v0 is headless .*render_mode='rgb_array'"):
+        _make(render_mode="human")
+
+
+def test_rgb_array_list_collects_the_frames():
+    env = _make(render_mode="rgb_array_list", pose_seed=0)
+    obs, _ = env.reset()
+    frames = env.render()
+    assert len(frames) == 1 and np.array_equal(frames[0], obs["image"])
+    env.close()
+
+
+def test_width_and_height_set_the_image_size():
+    env = gymnasium.make("CanDo-v0", scenes=[STOVE], width=40, height=30)
+    assert env.observation_space["image"].shape == (30, 40, 3)
+    env.close()
+    with pytest.raises(ValueError, match="give one or the other"):
+        _make(width=40)  # _make passes size too
+
+
 # -- reset --------------------------------------------------------------------------------------
 def test_reset_draws_scenes_deterministically_and_takes_a_scene_option():
     env = _make(BUILTIN_IDS[:6], pose_seed=None).unwrapped
@@ -239,6 +262,8 @@ def test_the_reset_seed_draws_the_start_pose_seed():
         ({"guidance": "goal"}, "guidance"),
         ({"size": (4, 4)}, "size"),
         ({"scenes": "everything"}, "scenes"),
+        ({"scenes": ["/no/such/scene.yaml"]}, "no such file or folder"),
+        ({"scenes": [STOVE, 42]}, "expected a scene id, a path or a Scene"),
         ({"views": ("location:attic",)}, "attic"),
         ({"pose_seed": "random"}, "pose_seed"),
     ],
@@ -248,6 +273,27 @@ def test_bad_make_options_name_themselves(option, match):
 
     with pytest.raises(ValueError, match=match):
         CanDoEnv(**({"scenes": [STOVE]} | option))
+
+
+def test_scenes_take_scene_objects_files_and_folders_beside_ids(tmp_path):
+    from cando_sim.builtin import load_scene_file
+    from cando_sim.resources import scenes_dir
+
+    stove = (scenes_dir() / "turn_off_stove.yaml").read_text(encoding="utf-8")
+    (tmp_path / "mine").mkdir()
+    (tmp_path / "mine" / "my_stove.yaml").write_text(stove.replace("name: turn_off_stove", "name: my_stove"))
+    other = tmp_path / "other_stove.yaml"
+    other.write_text(stove.replace("name: turn_off_stove", "name: other_stove") + "id: lab/stove\n")
+    scene = load_scene_file(other, user=True)
+    env = _make([scene, tmp_path / "mine", str(tmp_path / "mine" / "my_stove.yaml"), STOVE], pose_seed=None)
+    assert [s.id for s in env.unwrapped.scene_set.scenes] == ["lab/stove", "user/my_stove", STOVE]
+    _, info = env.reset(seed=0, options={"scene": "user/my_stove"})
+    assert info["scene"] == "user/my_stove" and "go(gas stove)" in info["actions"]
+    env.close()
+    assert _make([scene, load_scene_file(other, user=True)]).unwrapped.scene_set.scenes == (scene,)  # one file
+    changed = dataclasses.replace(scene, instruction="Turn the stove off, please.", source_ref="")
+    with pytest.raises(ValueError, match="two different scenes have the id 'lab/stove'"):
+        _make([scene, changed])
 
 
 # -- actions --------------------------------------------------------------------------------------
@@ -276,7 +322,7 @@ def test_an_inapplicable_action_ends_the_episode_and_names_itself():
     assert (reward, terminated, truncated) == (0.0, True, False)
     assert not info["symbolic_valid"] and info["failed_step"] == 0
     assert "pick(striped dish towel)" in info["symbolic_reason"] and info["action"] == "pick(striped dish towel)"
-    assert not info["is_success"] and not info["action_mask"].any()
+    assert not info["success"] and not info["is_success"] and not info["action_mask"].any()
     assert obs in env.observation_space
     with pytest.raises(RuntimeError, match="reset"):
         env.step(index)
@@ -342,7 +388,7 @@ def test_the_text_wrapper_replays_the_astar_plan_to_the_reward():
     assert terminated and not truncated and reward == 1.0
     # The goal holds after the last put: the episode ends there, before the plan's done().
     assert taken == list(plan[:-1]) and info["action"] == plan[-2]
-    assert info["symbolic_valid"] and info["physical_success"] and info["is_success"]
+    assert info["symbolic_valid"] and info["physical_success"] and info["success"] and info["is_success"]
     assert info["failure"] == "" and info["divergence_step"] == -1
     env.reset()
     with pytest.raises(TextActionError, match="banana"):

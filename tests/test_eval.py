@@ -21,7 +21,6 @@ from pathlib import Path
 
 import pytest
 
-from cando_sim.evaluation import jobs as jobs_module
 from cando_sim.evaluation import sweep as sweep_module
 from cando_sim.evaluation.jobs import Job, SweepConfig, evaluate
 from cando_sim.evaluation.selector import SelectorError, select_scenes
@@ -80,9 +79,38 @@ def test_ids_are_a_union_in_order_each_once(tmp_path):
     assert set(ids[4:]) == set(select_scenes("builtin:medical").ids) - set(ids[:4])
 
 
+def _user_scene(folder: Path, name: str, extra: str = "") -> Path:
+    """A user scene file: hand the smaller ball over (its reference plan is valid)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / f"{name}.yaml"
+    path.write_text(f"""format: cando-scene/1
+name: {name}
+category: physical
+aspect: size
+instruction: Hand me the smaller ball.
+initial: {{table: [small red ball, large blue ball], user: []}}
+goal: {{table: [large blue ball], user: [small red ball]}}
+plan: go(table), pick(small red ball), go(user), put(small red ball), done()
+{extra}""", encoding="utf-8")  # fmt: skip
+    return path
+
+
+def test_a_path_token_selects_its_user_scenes_beside_the_builtins(tmp_path, builtin, monkeypatch):
+    monkeypatch.delenv("CANDO_SCENES", raising=False)
+    _user_scene(tmp_path / "mine", "small_ball")
+    single = _user_scene(tmp_path, "lab_ball", "id: lab/ball_01\n")
+    sel = select_scenes(f"builtin,{tmp_path / 'mine'},{single}")
+    assert sel.ids == (*(s.id for s in builtin.scenes), "user/small_ball", "lab/ball_01")
+    assert select_scenes(f"{tmp_path / 'mine'},user:physical").ids == ("user/small_ball",)
+    physical = tuple(s.id for s in builtin.scenes if s.category.value == "physical")
+    assert select_scenes("builtin:physical").ids == physical  # user scenes never join the built-ins
+
+
 @pytest.mark.parametrize(
     ("selector", "must_say"),
     [
+        ("/no/such/folder/x.yaml", ["'/no/such/folder/x.yaml'", "no such file or folder"]),
+        ("builtin,/no/such/folder", ["'/no/such/folder'", "no such file or folder"]),
         ("builtin:safty", ["'builtin:safty'", "did you mean builtin:safety", "commonsense", "hazards", "@FILE"]),
         ("builtin:physical/hazards", ["'builtin:physical/hazards'", "CATEGORY"]),
         ("builtin/no_such_scene", ["'builtin/no_such_scene'", "cando scenes"]),
@@ -188,9 +216,7 @@ def test_no_plan_is_an_invalid_plan_and_a_physical_failure_not_an_error(data_dir
 
 
 def test_the_sweep_seed_seeds_random_baselines_only():
-    assert jobs_module.takes_sweep_seed(jobs_module.planner_class("random"))
-    assert not jobs_module.takes_sweep_seed(jobs_module.planner_class("astar"))
-    assert not jobs_module.takes_sweep_seed(jobs_module.planner_class("replay"))  # its seed is a record filter
+    # Which planners take the sweep seed: tests/test_planners.py (cando_sim.planners.takes_sweep_seed).
     a, b = (evaluate(Job("builtin/green_pear", "random", k), SweepConfig(physics=False)) for k in (0, 1))
     assert a.plan != b.plan and json.loads(a.planner_meta)["seed"] == 0 and json.loads(b.planner_meta)["seed"] == 1
 
@@ -278,6 +304,23 @@ def test_cli_sweep_resume_extend_and_refuse_other_settings(cando, tmp_path, buil
 
     code, _, err = cando(*[a for a in args if a != "--no-physics"])
     assert code == 2 and "other settings" in err and "physics: stored False, asked True" in err
+
+
+def test_a_user_scene_folder_is_evaluated_beside_the_builtins(cando, tmp_path, monkeypatch):
+    monkeypatch.delenv("CANDO_SCENES", raising=False)
+    mine = tmp_path / "mine"
+    _user_scene(mine, "small_ball")
+    _user_scene(mine, "lab_ball", "id: lab/ball_01\n")
+    out = tmp_path / "r.sqlite"
+    code, text, err = cando("eval", "--planner", "reference", "--scenes", f"{PEAR},{mine}", "--no-physics",
+                            "--workers", 1, "--out", out, "--json")  # fmt: skip
+    assert code == 0, err
+    rows = _rows(out)
+    assert set(rows) == {(PEAR, "reference", 0), ("lab/ball_01", "reference", 0), ("user/small_ball", "reference", 0)}
+    assert all(r.status == "ok" and r.symbolic_valid for r in rows.values()), [r.error for r in rows.values()]
+    assert all(not r.worker.endswith(f":{os.getpid()}") for r in rows.values())  # workers loaded the files too
+    with ResultStore(out, create=False) as store:
+        assert json.loads(store.meta("user_scenes")) == sorted(str(p.resolve()) for p in mine.iterdir())
 
 
 def test_a_model_planner_records_its_raw_output_and_the_engine_flag(cando, tmp_path, builtin):
@@ -420,7 +463,24 @@ def test_rows_record_their_versions_and_a_resume_refuses_other_versions(cando, t
     assert len(_rows(out)) == 2
 
 
-def test_the_goal_source_is_recorded_and_release_goals_undo_the_overlay(cando, tmp_path, data_dir):
+def test_release_goals_are_the_rows_loaded_without_the_overlay(release_by_id, data_dir, builtin):
+    from cando_sim.evaluation.goals import with_goals
+    from cando_sim.release import load_release
+
+    plain = {s.id: s for s in load_release(data_dir, overlay=False).scenes}
+    annotated = [s for s in release_by_id.values() if s.annotation is not None]
+    assert {"cando/19", "cando/20", "cando/126"} <= {s.id for s in annotated}  # a flag, a refusal, a move
+    for s in annotated:
+        r = with_goals(s, "release", data=data_dir)
+        p = plain[s.id]
+        assert (r.goal, r.initial, r.tags, r.annotation) == (p.goal, p.initial, p.tags, None), s.id
+        assert (r.goal, r.initial, r.tags) != (s.goal, s.initial, s.tags), s.id  # the overlay changed something
+    unannotated = release_by_id["cando/1"]
+    assert with_goals(unannotated, "release", data=data_dir) is unannotated
+    assert with_goals(builtin.scenes[0], "release") is builtin.scenes[0]
+
+
+def test_the_goal_source_is_recorded_and_release_goals_are_the_release_alone(cando, tmp_path, data_dir):
     """cando/19's release end state equals its start; our overlay asks for a filled cup."""
     out = tmp_path / "r.sqlite"
     for goals in ("annotated", "release"):

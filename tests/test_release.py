@@ -1,12 +1,13 @@
 """The release import: all 400 rows, each quirk repaired, bad rows reported precisely."""
 
 import collections
+import json
 from pathlib import Path
 
 import pytest
 
-from cando_sim.release import RowError, load_release, read_page, row_to_scene
-from cando_sim.release.overlay import load_overlay
+from cando_sim.release import DATA_PAGE, RowError, load_release, read_page, row_to_scene
+from cando_sim.release.overlay import content_key, load_overlay
 from cando_sim.scene import ASPECTS, Category
 
 
@@ -84,8 +85,20 @@ def test_overlay_covers_every_unchanged_goal(release):
     same = [s for s in release.scenes if s.goal.contents == s.initial.contents and not s.goal.flags]
     unchanged_without_overlay = [s.id for s in same if "refusal" not in s.tags]
     assert unchanged_without_overlay == []
-    identical = [s for s in release.scenes if any(n.startswith("overlay:") for n in s.notes)]
-    assert len(identical) == len(load_overlay()) == 36
+    annotated = [s for s in release.scenes if s.annotation is not None]
+    assert len(annotated) == 36
+    # Every entry matches the rows it was written for; rows 37 and 369 hold one task and share one entry.
+    assert {s.annotation for s in annotated} == set(load_overlay())
+    assert sorted(int(s.name) for s in annotated) == sorted(r for e in load_overlay().values() for r in e["rows"])
+    assert len(load_overlay()) == 35
+
+
+def test_overlay_keys_are_the_rows_content(release):
+    plain = {s.id: s for s in load_release(release.root, overlay=False).scenes}
+    for s in release.scenes:
+        if s.annotation is not None:
+            assert content_key(plain[s.id]) == s.annotation
+            assert plain[s.id].annotation is None and not any(n.startswith("overlay:") for n in plain[s.id].notes)
 
 
 def test_overlay_text_is_ours(data_dir):
@@ -132,3 +145,58 @@ def test_trailing_commas_are_tolerated():
     scene = row_to_scene(raw)
     assert scene.goal.contents["user"] == ("cup",)
     assert scene.category is Category.PHYSICAL and scene.aspect == "size"
+
+
+def _release_layout(rows: list[dict | str]) -> str:
+    """A data page in the release's HTML layout: Index, the labels (a JSON list of one-key objects, or the
+    text of a row's ``<pre>`` as written), the images."""
+    cells = []
+    for i, row in enumerate(rows, start=1):
+        labels = row if isinstance(row, str) else json.dumps([{k: v} for k, v in row.items()], indent=4)
+        names = [] if isinstance(row, str) else row["image"]
+        imgs = "".join(f'<img src="../img/mine/{n}" alt="Image" style="width:200px;">' for n in names)
+        cells.append(f"<tr>\n<td>{i}</td>\n<td><pre>{labels}</pre></td>\n<td>{imgs}</td>\n</tr>")
+    head = "<tr><th>Index</th><th>Labels</th><th>Images</th></tr>"
+    return f"<!DOCTYPE html><html><body><h2>My tasks</h2><table>{head}{''.join(cells)}</table></body></html>"
+
+
+def _task(k: int) -> dict:
+    """Task ``k`` of our own page: hand the user cup k (a cup, as annotated release row 19 asks to fill)."""
+    return {"image": [f"mine_{k}.jpg"], "question": [f"Human: Please bring me cup {k}.", "Plan: "],
+            "initial": ["table[cup]", "user[]"], "end": ["table[]", "user[cup]"],
+            "aspect": ["Common_functionality"]}  # fmt: skip
+
+
+def _write_page(root: Path, rows: list[dict | str]) -> None:
+    (root / "data_samples").mkdir(parents=True)
+    (root / DATA_PAGE).write_text(_release_layout(rows), encoding="utf-8")
+
+
+def test_another_page_gets_no_annotations_at_the_annotated_row_numbers(tmp_path, cando):
+    # Rows 12, 19 and 20 of the release are annotated; here they are other tasks. Keyed by row
+    # number, row 12 got a faucet's flags (and was skipped) and row 19 a cup to fill.
+    _write_page(tmp_path, [_task(k) for k in range(1, 21)])
+    load = load_release(tmp_path)
+    assert load.errors == ()
+    assert [s.id for s in load.scenes] == [f"cando/{i}" for i in range(1, 21)]
+    for s in load.scenes:
+        assert s.annotation is None and dict(s.goal.flags) == {} and "refusal" not in s.tags, s.id
+        assert not any(n.startswith("overlay:") for n in s.notes), s.id
+    code, out, err = cando("show", "cando/19", "--data", tmp_path)
+    assert code == 0, err
+    assert "annotation:  none" in out and "filled" not in out
+
+
+def test_an_annotated_task_keeps_its_annotation_at_another_row(tmp_path, data_dir, release_by_id, cando):
+    # Release row 12's labels as written (read from the mirror now, written only to tmp_path), at row 3.
+    rows = read_page((data_dir / DATA_PAGE).read_text(encoding="utf-8"))
+    (row_12,) = [r for r in rows if r.index_text == "12"]
+    _write_page(tmp_path, [_task(1), _task(2), row_12.labels_text])
+    by_id = {s.id: s for s in load_release(tmp_path).scenes}
+    moved = by_id["cando/3"]
+    assert moved.annotation == release_by_id["cando/12"].annotation is not None
+    assert dict(moved.goal.flags) == {("on", "faucet"): False} and ("on", "faucet") in moved.initial.flags
+    assert by_id["cando/1"].annotation is None
+    code, out, _ = cando("show", "cando/3", "--data", tmp_path)
+    assert code == 0 and f"annotation:  applied: overlay.json[{moved.annotation}]" in out
+    assert "overlay: our annotation" in out and "written for release row 12" in out

@@ -8,7 +8,7 @@ Spaces:
   * action: ``Discrete(MAX_ACTIONS)`` for every scene (see :mod:`cando_sim.envs.actions`):
     index ``i`` is the scene's ``i``-th grounded action (``info["actions"][i]``), the rest is
     padding. ``info["action_mask"]`` (int8, ``MAX_ACTIONS`` long) marks what applies now;
-    :meth:`CanDoEnv.step_text` and :class:`TextActions` take text such as ``pick(apple)``.
+    the :class:`TextActions` wrapper takes text such as ``pick(apple)`` instead.
   * observation: a ``Dict`` of ``image`` (the overview, ``(H, W, 3)`` uint8),
     ``instruction`` (``Text``), ``images`` (only when ``views`` are chosen:
     ``(slots, H, W, 3)`` uint8, one slot per view, zero padded; ``info["views"]`` names the
@@ -40,8 +40,8 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 from gymnasium import spaces  # noqa: E402
 
-from cando_sim.catalog import SceneSet, load_scenes, source_of  # noqa: E402
 from cando_sim.envs.actions import MAX_ACTIONS, ActionSet  # noqa: E402
+from cando_sim.envs.scene_pool import SceneRef, env_scenes  # noqa: E402
 from cando_sim.physics.catalog import CatalogWarning  # noqa: E402
 from cando_sim.physics.primitives import PrimitiveError  # noqa: E402
 from cando_sim.physics.runner import Episode  # noqa: E402
@@ -62,6 +62,7 @@ __all__ = [
     "MAX_ACTIONS",
     "STATE_MAX_LENGTH",
     "TextActions",
+    "make_env",
 ]
 
 #: (width, height) of the observation images, pixels.
@@ -98,11 +99,15 @@ class CanDoEnv(gymnasium.Env):
 
     Args:
         scenes: ``"builtin"`` (the scenes in ``scenes/``), ``"cando"`` (the release's 400),
-            ``"all"``, or a list of scene ids (``cando/12``, ``builtin/turn_off_stove``).
+            ``"user"`` (``$CANDO_SCENES``), ``"all"``, or one or a list of scene ids (``cando/12``,
+            ``builtin/turn_off_stove``), scene files or folders of them (user scenes, beside the
+            built-ins) and :class:`~cando_sim.scene.Scene` objects.
         data: the release folder for ``cando`` scenes (default: ``$CANDO_DATA``, then the
             fetch cache).
-        render_mode: None or ``"rgb_array"`` (:meth:`render` returns the overview).
-        size: (width, height) of every image, pixels, or ``"WxH"``.
+        render_mode: None or ``"rgb_array"`` (:meth:`render` returns the overview). The env is
+            headless: ``"human"`` is refused.
+        size: (width, height) of every image, pixels, or ``"WxH"`` (default 128x96).
+        width, height: the image size as Gymnasium's MuJoCo envs take it; instead of ``size``.
         views: extra views for the ``images`` observation: ``overview``, ``robot``,
             ``locations`` (one per location) or ``location:NAME``. Empty: no ``images``.
         guidance: ``"none"``, ``"initial"`` (the ``state`` observation: the symbolic state)
@@ -121,19 +126,24 @@ class CanDoEnv(gymnasium.Env):
     def __init__(
         self,
         *,
-        scenes: str | Sequence[str] = "builtin",
+        scenes: str | SceneRef | Sequence[SceneRef] = "builtin",
         data=None,
         render_mode: str | None = None,
-        size: tuple[int, int] | str = DEFAULT_SIZE,
+        size: tuple[int, int] | str | None = None,
+        width: int | None = None,
+        height: int | None = None,
         views: Sequence[str] = (),
         guidance: Guidance | str = Guidance.NONE,
         pose_seed: int | str | None = POSE_FROM_RESET,
         fast_render: bool = True,
     ):
+        if render_mode == "human":
+            raise ValueError("render_mode 'human': CanDo-v0 is headless (no window); use render_mode='rgb_array' "
+                             "and show the frames env.render() returns, or save them")  # fmt: skip
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode {render_mode!r}: expected None or one of {self.metadata['render_modes']}")
         self.render_mode = render_mode
-        self.size = _size(size)
+        self.size = _size_of(size, width, height)
         self.views = (views,) if isinstance(views, str) else tuple(views)
         try:
             self.guidance = Guidance(guidance)
@@ -144,7 +154,7 @@ class CanDoEnv(gymnasium.Env):
         self.pose_seed = int(pose_seed) if isinstance(pose_seed, int | np.integer) else pose_seed
         self.fast_render = bool(fast_render)
 
-        self.scene_set = _scene_set(scenes, data)
+        self.scene_set = env_scenes(scenes, data)
         self._grounded = {s.id: ActionSet.of(s) for s in self.scene_set.scenes}  # raises for a scene too large
         for s in self.scene_set.scenes:
             _check_text(s.instruction, INSTRUCTION_MAX_LENGTH, f"scene {s.id}: its instruction")
@@ -398,6 +408,7 @@ class CanDoEnv(gymnasium.Env):
         return text
 
     def _info(self, symbolic: Verdict, physical: dict[str, Any], *, action: str) -> dict[str, Any]:
+        success = bool(symbolic.valid and physical["physical_success"])
         info = {
             "scene": self.scene.id,
             "pose_seed": -1 if self._pose is None else self._pose,
@@ -409,12 +420,27 @@ class CanDoEnv(gymnasium.Env):
             "symbolic_reason": symbolic.reason,
             "failed_step": -1 if symbolic.failed_step is None else int(symbolic.failed_step),
             **physical,
-            "is_success": bool(symbolic.valid and physical["physical_success"]),
+            "success": success,
+            "is_success": success,  # the name SB3's callbacks and Gymnasium-Robotics read
             "fallbacks": self._fallbacks,
         }
         if self._slots:
             info["views"] = self._slot_views + ("",) * (self._slots - len(self._slot_views))
         return info
+
+
+def make_env(**options) -> gymnasium.Env:
+    """``CanDo-v0``'s entry point: :class:`CanDoEnv` (``"rgb_array_list"`` collects frames, as Gymnasium does).
+
+    A function rather than the class, because ``gymnasium.make`` reads a class's
+    ``metadata`` and, for ``render_mode="human"``, silently swaps in a pygame window wrapper
+    that fails only at the first reset; the env refuses ``"human"`` when it is made instead.
+    """
+    if options.get("render_mode") == "rgb_array_list":
+        from gymnasium.wrappers import RenderCollection
+
+        return RenderCollection(CanDoEnv(**(options | {"render_mode": "rgb_array"})))
+    return CanDoEnv(**options)
 
 
 class TextActions(gymnasium.ActionWrapper):
@@ -455,9 +481,18 @@ def _index(action) -> int:
     if index is None or not 0 <= index < MAX_ACTIONS:
         raise ValueError(
             f"action {action!r} is not in the action space Discrete({MAX_ACTIONS}): expected an integer "
-            f"0 to {MAX_ACTIONS - 1} (see info['actions']); for text actions use step_text() or TextActions"
+            f"0 to {MAX_ACTIONS - 1} (see info['actions']); for text actions wrap the env in cando_sim.envs.TextActions"
         )
     return index
+
+
+def _size_of(size, width: int | None, height: int | None) -> tuple[int, int]:
+    """The image size from ``size`` or from ``width`` and ``height`` (one of them may default)."""
+    if width is None and height is None:
+        return _size(DEFAULT_SIZE if size is None else size)
+    if size is not None:
+        raise ValueError(f"size {size!r} and width/height: give one or the other")
+    return _size((DEFAULT_SIZE[0] if width is None else width, DEFAULT_SIZE[1] if height is None else height))
 
 
 def _size(size) -> tuple[int, int]:
@@ -470,34 +505,6 @@ def _size(size) -> tuple[int, int]:
     if not (MIN_SIZE <= width <= MAX_SIZE and MIN_SIZE <= height <= MAX_SIZE):
         raise ValueError(f"size {size!r}: each side must be {MIN_SIZE} to {MAX_SIZE} pixels")
     return width, height
-
-
-_SCENE_SETS: dict[tuple[str, str | None], SceneSet] = {}
-
-
-def _load(source: str, data) -> SceneSet:
-    """``load_scenes``, once per process for each source and data folder (envs are made often)."""
-    key = (source, None if data is None else str(data))
-    if key not in _SCENE_SETS:
-        _SCENE_SETS[key] = load_scenes(source, data=data)
-    return _SCENE_SETS[key]
-
-
-def _scene_set(scenes: str | Sequence[str], data) -> SceneSet:
-    if isinstance(scenes, str):
-        if scenes not in ("builtin", "cando", "all"):
-            raise ValueError(f"scenes {scenes!r}: expected 'builtin', 'cando', 'all' or a list of scene ids")
-        found = _load(scenes, data)
-        if not found.scenes:
-            raise ValueError(f"scenes {scenes!r}: no scenes loaded")
-        return SceneSet(found.scenes, found.errors)
-    refs = [str(r) for r in scenes]
-    if not refs:
-        raise ValueError("scenes: the list of scene ids is empty")
-    sources = {source_of(r) for r in refs}
-    pool = _load("builtin" if sources == {"builtin"} else ("cando" if sources == {"cando"} else "all"), data)
-    chosen = list(dict.fromkeys(pool.get(r) for r in refs))
-    return SceneSet(tuple(chosen), ())
 
 
 def _check_text(text: str, max_length: int, what: str) -> str:

@@ -2,6 +2,8 @@
 
 The modules, in the order data flows through them:
 
+  * :mod:`.cli`: the ``cando eval`` and ``cando report`` commands; :mod:`.api`:
+    :func:`cando_sim.evaluate`, the sweep both run; :mod:`.plan_file`: ``--plans FILE.jsonl``;
   * :mod:`.selector`: which scenes a ``--scenes`` selector names;
   * :mod:`.config`: a run's configuration (model, planner, guidance, images, goals, robot)
     and the versions that judge it;
@@ -19,6 +21,6 @@ The modules, in the order data flows through them:
   * :mod:`.html_page`: the static HTML page;
   * :mod:`.reproduce`: ``cando reproduce paper``, the paper's grid and its tables beside ours.
 
-``cando --help`` imports only :mod:`.reproduce` (for its parser) and :mod:`.config`, which
+``cando --help`` imports only :mod:`.cli` and :mod:`.reproduce` (for their parsers), which
 import nothing heavy; the command line imports the other modules when the command runs.
 """

@@ -13,7 +13,7 @@ guidance, images, goal source and robot profile), the versions that judged it, a
 diagnostics (:mod:`~.diagnostics`).
 
 The seed perturbs the physics start poses (:func:`cando_sim.physics.runner.run_plan`) and
-seeds the random baselines (see :func:`takes_sweep_seed`).
+seeds the random baselines (see :func:`cando_sim.planners.takes_sweep_seed`).
 """
 
 from __future__ import annotations
@@ -21,7 +21,6 @@ from __future__ import annotations
 import dataclasses
 import functools
 import importlib.metadata
-import inspect
 import json
 import os
 import platform
@@ -32,7 +31,6 @@ import threading
 import time
 import traceback
 import warnings
-from collections.abc import Mapping
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -49,10 +47,6 @@ __all__ = [
     "evaluate",
     "error_row",
     "init_worker",
-    "planner_class",
-    "accepted_options",
-    "takes_sweep_seed",
-    "takes_model",
     "software_versions",
     "video_name",
 ]
@@ -93,6 +87,7 @@ class SweepConfig:
         guidance: ground-truth states given to planners (``none``, ``initial``, ``initial+goal``).
         images: images planners see (``original``, ``rendered``, ``both``, ``none``).
         goals: the goal source, ``annotated`` (our overlay) or ``release`` (see :mod:`~.goals`).
+        user_scenes: the files of the sweep's user scenes (resolved), which workers load too.
         robot: the robot profile.
         planner_options: constructor options given to every planner that accepts them,
             as sorted ``(name, value)`` pairs; the model is the job's, not an option.
@@ -107,6 +102,7 @@ class SweepConfig:
     guidance: str = "none"
     images: str = "original"
     goals: str = "annotated"
+    user_scenes: tuple[str, ...] = ()
     robot: str = ROBOT_PROFILE
     planner_options: tuple[tuple[str, object], ...] = ()
     video_dir: str | None = None
@@ -132,65 +128,32 @@ class JobTimeout(BaseException):
 
 # -- per-process caches ----------------------------------------------------------------------
 @functools.cache
-def _scene_pool(source: str, data: str | None, goals: str = "annotated") -> dict[str, Scene]:
+def _scene_pool(source: str, data: str | None, goals: str = "annotated",
+                user: tuple[str, ...] = ()) -> dict[str, Scene]:  # fmt: skip
     from cando_sim.catalog import load_scenes
     from cando_sim.evaluation.goals import with_goals
 
-    return {s.id: with_goals(s, goals) for s in load_scenes(source, data=data).scenes}
+    return {s.id: with_goals(s, goals, data=data) for s in load_scenes(source, data=data, user=user).scenes}
+
+
+def _pool(source: str, config: SweepConfig) -> dict[str, Scene]:
+    return _scene_pool(source, config.data, config.goals, config.user_scenes if source == "user" else ())
 
 
 def _scene(scene_id: str, config: SweepConfig) -> Scene:
-    pool = _scene_pool(scene_id.split("/", 1)[0], config.data, config.goals)
+    from cando_sim.catalog import source_of
+
+    pool = _pool(source_of(scene_id), config)
     if scene_id not in pool:
         raise KeyError(f"scene {scene_id!r} did not load in this worker")
     return pool[scene_id]
 
 
-def planner_class(name: str):
-    """The class registered as planner ``name``.
-
-    Raises:
-        KeyError: for an unknown planner, listing the installed ones.
-    """
-    from cando_sim.planning import available_planners
-
-    eps = available_planners()
-    if name not in eps:
-        raise KeyError(f"unknown planner {name!r}; installed: {', '.join(sorted(eps)) or 'none'}")
-    return eps[name].load()
-
-
-def accepted_options(cls, given: Mapping) -> dict:
-    """The options in ``given`` that the planner class's constructor accepts."""
-    params = inspect.signature(cls).parameters
-    if any(p.kind is p.VAR_KEYWORD for p in params.values()):
-        return dict(given)
-    return {k: v for k, v in given.items() if k in params}
-
-
-def takes_sweep_seed(cls) -> bool:
-    """Whether a planner draws from the sweep's seed: its constructor has a ``seed`` with an int default.
-
-    Random baselines (``random``, ``perturbed``: ``seed=0``) do. A ``seed`` that defaults to
-    None means something else and is left alone: a model's sampling seed (sent to the API)
-    or the replay planner's record filter; give those with ``--option seed=K``.
-    """
-    param = inspect.signature(cls).parameters.get("seed")
-    return param is not None and isinstance(param.default, int) and not isinstance(param.default, bool)
-
-
-def takes_model(cls) -> bool:
-    """Whether a planner class is built with a model (its constructor has a ``model`` option)."""
-    return "model" in accepted_options(cls, {"model": None})
-
-
 @functools.cache
 def _planner(name: str, seed: int, options: tuple[tuple[str, object], ...], model: str = ""):
-    cls = planner_class(name)
-    given = dict(options) | ({"model": model} if model else {})
-    if takes_sweep_seed(cls) and "seed" not in given:
-        given["seed"] = seed
-    return cls(**accepted_options(cls, given))
+    from cando_sim.planners import build_planner
+
+    return build_planner(name, dict(options), model=model, sweep_seed=seed)
 
 
 @functools.cache
@@ -316,20 +279,13 @@ def evaluate(job: Job, config: SweepConfig) -> RunRow:
 
 
 def _plan(planner, scene: Scene, config: SweepConfig, fields: dict):
-    """Runs the planner as ``cando plan --planner`` does (the task, the demonstration, the
-    images); records its output in ``fields`` and returns the plan (None for none)."""
-    from cando_sim.planning import choose_demonstration, demonstration_plan, images_for, make_task
+    """Runs the planner on the task :func:`cando_sim.planners.task_for` builds, as ``cando plan
+    --planner`` does; records its output in ``fields`` and returns the plan (None for none)."""
+    from cando_sim.catalog import demonstration_sources
+    from cando_sim.planners import task_for
 
-    renderer = None
-    if config.images in ("rendered", "both"):
-        from cando_sim.render import renderer
-    pool = list(_scene_pool(scene.source, config.data, config.goals).values())
-    task = make_task(
-        scene,
-        guidance=config.guidance,
-        images=images_for(scene, config.images, renderer=renderer),
-        demonstration=choose_demonstration(scene, pool, demonstration_plan),
-    )
+    pool = [s for source in demonstration_sources(scene) for s in _pool(source, config).values()]
+    task = task_for(scene, pool, guidance=config.guidance, images=config.images)
     from cando_sim.evaluation.diagnostics import model_cost, state_prediction
 
     t0 = time.perf_counter()

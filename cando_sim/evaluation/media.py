@@ -13,6 +13,7 @@ import re
 import shutil
 import sys
 import warnings
+from collections.abc import Sequence
 from pathlib import Path
 
 from tqdm import tqdm
@@ -54,7 +55,8 @@ def _copy(src: Path, dst: Path) -> None:
     shutil.copy2(src, dst)
 
 
-def collect(report: Report, out: Path, *, render: bool = True, data=None, progress: bool = True) -> Media:
+def collect(report: Report, out: Path, *, render: bool = True, data=None, user: Sequence[str] = (),
+            progress: bool = True) -> Media:  # fmt: skip
     """Copies the originals and videos into ``out/media`` and renders the overviews.
 
     Args:
@@ -62,6 +64,7 @@ def collect(report: Report, out: Path, *, render: bool = True, data=None, progre
         out: the report folder.
         render: render overviews (needs an OpenGL backend).
         data: the release folder, for loading release scenes to render.
+        user: the user scene files of the sweeps, for loading user scenes to render.
         progress: show a progress bar while rendering.
     """
     media = out / "media"
@@ -82,7 +85,7 @@ def collect(report: Report, out: Path, *, render: bool = True, data=None, progre
         originals[sid] = tuple(paths)
     if missing:
         notes.append(f"{missing} original images were not found (the release folder moved?)")
-    rendered = _render(scene_ids, media, out, data, notes, progress) if render else {}
+    rendered = _render(scene_ids, media, out, data, user, notes, progress) if render else {}
     videos = {}
     for r in report.rows:
         if r.video and Path(r.video).is_file():
@@ -93,8 +96,8 @@ def collect(report: Report, out: Path, *, render: bool = True, data=None, progre
     return Media(scenes, videos, tuple(notes))
 
 
-def _render(scene_ids, media: Path, out: Path, data, notes: list[str], progress: bool) -> dict[str, str]:
-    from cando_sim.catalog import load_scenes
+def _render(scene_ids, media: Path, out: Path, data, user, notes: list[str], progress: bool) -> dict[str, str]:
+    from cando_sim.catalog import load_scenes, source_of
     from cando_sim.release.source import DataNotFoundError
     from cando_sim.render import backend
 
@@ -108,9 +111,9 @@ def _render(scene_ids, media: Path, out: Path, data, notes: list[str], progress:
     from cando_sim.render.render import render_scene
 
     scenes = {}
-    for source in sorted({sid.split("/", 1)[0] for sid in scene_ids}):
+    for source in sorted({source_of(sid) for sid in scene_ids}):
         try:
-            scenes.update({s.id: s for s in load_scenes(source, data=data).scenes})
+            scenes.update({s.id: s for s in load_scenes(source, data=data, user=user).scenes})
         except DataNotFoundError as err:
             notes.append(f"no rendered overviews of {source} scenes: {err}")
     out_paths = {}

@@ -654,7 +654,7 @@ def read_stores(paths: Sequence, *, prices=None) -> tuple[Report, str | None]:
     notes: list[str] = []
     data = None
     for path in paths:
-        with ResultStore(path, create=False) as store:
+        with ResultStore(path, readonly=True) as store:
             dropped = 0
             for r in store.rows():
                 if r.key in rows:
@@ -670,6 +670,15 @@ def read_stores(paths: Sequence, *, prices=None) -> tuple[Report, str | None]:
     report = build_report(rows.values(), stores=[str(p) for p in paths], scenes=scenes, settings=settings,
                           configurations=configurations, prices=prices, notes=notes)  # fmt: skip
     return report, data
+
+
+def _user_scenes(paths) -> list[str]:
+    """The user scene files the stores' sweeps read (recorded by :func:`~.sweep.run_sweep`)."""
+    files: list[str] = []
+    for path in paths:
+        with ResultStore(path, readonly=True) as store:
+            files += json.loads(store.meta("user_scenes") or "[]")
+    return list(dict.fromkeys(files))
 
 
 @dataclasses.dataclass(frozen=True)
@@ -712,7 +721,7 @@ def write_report(store_paths, out_dir, *, render: bool = True, data=None, prices
         data = stored_data  # the release the sweep read
     md, js, csvs = tables.write_tables(report, out, sections=sections)
     chart_paths = charts.write_charts(report, out / "charts")
-    assets = media.collect(report, out, render=render, data=data)
+    assets = media.collect(report, out, render=render, data=data, user=_user_scenes(paths))
     html = html_page.write_page(report, out, charts=chart_paths, media=assets, sections=sections)
     return ReportFiles(out_dir=str(out), markdown=md, html=html, json=js, csv=csvs, charts=tuple(chart_paths),
                        notes=report.notes + assets.notes)  # fmt: skip

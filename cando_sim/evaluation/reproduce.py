@@ -86,12 +86,12 @@ def paper_numbers() -> dict:
 
 
 # -- the estimate ---------------------------------------------------------------------------
-def _tasks(scenes, cell: Cell, goals: str) -> list:
+def _tasks(scenes, cell: Cell, goals: str, data=None) -> list:
     """The tasks a cell's planner sees (the demonstration picked from the reference plans: no engine search)."""
     from cando_sim.evaluation.goals import with_goals
     from cando_sim.planning import choose_demonstration, images_for, make_task
 
-    scenes = [with_goals(s, goals) for s in scenes]
+    scenes = [with_goals(s, goals, data=data) for s in scenes]
     by_source: dict[str, list] = {}
     for s in scenes:
         by_source.setdefault(s.source, []).append(s)
@@ -202,7 +202,8 @@ def add_reproduce_parser(sub, parents) -> None:
 def cmd_reproduce(args) -> int:
     import os
 
-    from cando_sim.cli import CliError, _build_planners, _given_options, _preflight, emit, format_table, parse_prices
+    from cando_sim.cli_planners import build_planners, given_options, preflight
+    from cando_sim.cli_support import CliError, emit, format_table, parse_prices
     from cando_sim.evaluation.config import run_versions
     from cando_sim.evaluation.jobs import SweepConfig
     from cando_sim.evaluation.report import write_report
@@ -212,7 +213,7 @@ def cmd_reproduce(args) -> int:
     from cando_sim.release.source import DataNotFoundError, find_data_dir
 
     models = list(dict.fromkeys(args.model))
-    options = _given_options(argparse.Namespace(model=None, base_url=args.base_url, temperature=args.temperature,
+    options = given_options(argparse.Namespace(model=None, base_url=args.base_url, temperature=args.temperature,
                                                 option=args.option))  # fmt: skip
     prices = parse_prices(args.price)
     try:
@@ -221,10 +222,10 @@ def cmd_reproduce(args) -> int:
         raise CliError(f"--scenes: {err}") from None
     except DataNotFoundError as err:
         raise CliError(str(err)) from None
-    built = {cell.name: _build_planners([cell.planner], models, options) for cell in GRID}
+    built = {cell.name: build_planners([cell.planner], models, options) for cell in GRID}
     plan = []
     for cell in GRID:
-        tasks = _tasks(scenes, cell, args.goals)
+        tasks = _tasks(scenes, cell, args.goals, args.data)
         for _, model, planner in built[cell.name]:
             plan.append({"cell": cell.name, "planner": cell.planner, "guidance": cell.guidance, "images": cell.images,
                          "model": model, "used_by": list(cell.used_by), "scenes": len(scenes),
@@ -244,7 +245,7 @@ def cmd_reproduce(args) -> int:
         return 0
     if not args.json:
         print(text + "\n", file=sys.stderr)
-    _preflight([b for bs in built.values() for b in bs], network=args.preflight)
+    preflight([b for bs in built.values() for b in bs], network=args.preflight)
     out = Path(args.out)
     store_path = out / "results.sqlite"
     needs_release = any(s.source == "cando" for s in scenes)

@@ -4,18 +4,23 @@ Grammar (tokens separated by commas; the selection is their union, in the order 
 each scene once)::
 
     selector := token ("," token)*
-    token    := SOURCE                          builtin | cando | all
+    token    := SOURCE                          builtin | cando | user | all
               | [SOURCE ":"] CATEGORY           cando:safety, physical
               | [SOURCE ":"] [CATEGORY "/"] ASPECT
                                                 cando:hazards, all:physical/color, temporal
               | [SOURCE ":"] IMAGES             cando:real, cando:synthetic
               | SCENE_ID                        cando/134, builtin/turn_off_stove, 134, turn_off_stove
+              | PATH                            my_scene.yaml, ./my_scenes (a scene file, or every one in a folder)
               | "@" FILE                        FILE's tokens (commas or white space; '#' comments)
 
-A category or aspect without a source means ``all:`` (both sources; the release must be
-there). Within a source, scenes keep the catalogue's order. ``real`` selects the release's
-real-photo samples (every image in one of its ``img/real_*`` folders; the paper's "real
-images only" setting), ``synthetic`` the others; built-in scenes are neither.
+A category or aspect without a source means ``all:`` (every source; the release must be
+there). ``user`` is the scenes of ``$CANDO_SCENES`` (:mod:`cando_sim.user_scenes`); a PATH
+token (a path by :func:`cando_sim.user_scenes.is_scene_path`, and not a source, category
+or aspect) selects the scenes of its files, which
+load as user scenes beside the built-ins. Within a source, scenes keep the catalogue's
+order. ``real`` selects the release's real-photo samples (every image in one of its
+``img/real_*`` folders; the paper's "real images only" setting), ``synthetic`` the others;
+built-in and user scenes are neither.
 """
 
 from __future__ import annotations
@@ -26,7 +31,8 @@ import re
 from pathlib import Path
 
 from cando_sim.catalog import SOURCES, SceneSet, UnknownSceneError, load_scenes, source_of
-from cando_sim.scene import ASPECTS, Category, Scene
+from cando_sim.scene import ASPECTS, Category, Scene, SceneError
+from cando_sim.user_scenes import is_scene_path, scene_files
 
 __all__ = ["Selection", "SelectorError", "select_scenes", "split_tokens"]
 
@@ -118,7 +124,7 @@ def _unknown(token: str, known_ids: list[str]) -> SelectorError:
         f"[SOURCE:]CATEGORY ({', '.join(_CATEGORIES)}), [SOURCE:][CATEGORY/]ASPECT "
         f"({', '.join(sorted(_ASPECT_CATEGORY))}), [SOURCE:]IMAGES ({', '.join(IMAGE_KINDS)}), "
         "a scene id (cando/134, builtin/turn_off_stove; "
-        "`cando scenes` lists them) or @FILE"
+        "`cando scenes` lists them), a scene file or folder, or @FILE"
     )
 
 
@@ -137,19 +143,24 @@ def select_scenes(text: str, *, data=None) -> Selection:
     if not tokens:
         raise SelectorError(f"empty scene selector {text!r}; try builtin, cando, all or cando:safety")
     parsed = [(t, _group(t)) for t in tokens]
+    paths = [t for t, g in parsed if g is None and is_scene_path(t)]
     for token, group in parsed:
-        if group is None and ":" in token:  # no scene id has a colon: a misspelt group, known without loading
+        if group is None and token not in paths and ":" in token:  # no scene id has a colon: a misspelt group
             raise _unknown(token, [])
-    needed = {g[0] if g else source_of(t) for t, g in parsed}
+    needed = {g[0] if g else source_of(t) for t, g in parsed if t not in paths} | ({"user"} if paths else set())
     loaded: dict[str, SceneSet] = {}
-    for source in ("builtin", "cando"):
+    for source in ("builtin", "cando", "user"):
         if source in needed or "all" in needed:
-            loaded[source] = load_scenes(source, data=data)
+            loaded[source] = load_scenes(source, data=data, user=paths)
     pool = SceneSet(
         tuple(s for ss in loaded.values() for s in ss.scenes), tuple(e for ss in loaded.values() for e in ss.errors)
     )
     chosen: dict[str, Scene] = {}
     for token, group in parsed:
+        if token in paths:
+            for s in _scenes_at(token, pool):
+                chosen.setdefault(s.id, s)
+            continue
         if group is None:
             try:
                 scene = pool.get(token)
@@ -159,7 +170,7 @@ def select_scenes(text: str, *, data=None) -> Selection:
             continue
         source, category, aspect = group
         for s in pool.scenes:
-            if source != "all" and s.source != source:
+            if source != "all" and source_of(s.id) != source:
                 continue
             if category in IMAGE_KINDS:
                 if IMAGE_KINDS[category](s):
@@ -169,3 +180,20 @@ def select_scenes(text: str, *, data=None) -> Selection:
     if not chosen:
         raise SelectorError(f"scene selector {text!r} selects no scenes")
     return Selection(tuple(chosen.values()), pool.errors)
+
+
+def _scenes_at(token: str, pool: SceneSet) -> list[Scene]:
+    """The pool's scenes loaded from the files a PATH token names.
+
+    Raises:
+        SelectorError: for a path that does not exist, or whose files all failed to load.
+    """
+    try:
+        files = {str(f) for f in scene_files(token)}
+    except SceneError as err:
+        raise SelectorError(f"scene selector token {token!r}: {err}") from None
+    found = [s for s in pool.scenes if s.source_ref in files]
+    if not found:
+        why = next((message for where, message in pool.errors if where in files), "no scene loaded")
+        raise SelectorError(f"scene selector token {token!r}: {why}")
+    return found

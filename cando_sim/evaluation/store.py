@@ -244,6 +244,17 @@ _INSERT = f"INSERT INTO runs ({', '.join(_FIELDS)}) VALUES ({', '.join('?' * len
 _BOOLS = frozenset(f.name for f in dataclasses.fields(RunRow) if "bool" in str(f.type))
 
 
+#: The first bytes of every SQLite database file.
+_SQLITE_HEADER = b"SQLite format 3\x00"
+
+
+def _is_sqlite(path: Path) -> bool:
+    """Whether an existing file is empty (a store is created in it) or an SQLite database."""
+    with path.open("rb") as fh:
+        head = fh.read(len(_SQLITE_HEADER))
+    return not head or head == _SQLITE_HEADER
+
+
 def _from_sql(row: sqlite3.Row) -> RunRow:
     values = {k: row[k] for k in _FIELDS}
     for k in _BOOLS:
@@ -258,20 +269,42 @@ class ResultStore:
     Args:
         path: the SQLite file; its folder is created.
         create: create the file when it is missing (else :class:`StoreError`).
+        readonly: open an existing store for reading only; nothing is created or written.
 
     Raises:
-        StoreError: for a file of another schema version, or a missing file with ``create=False``.
+        StoreError: for a file that is not a store or of another schema version, a missing
+            file with ``create=False`` or ``readonly``, or a path that cannot be written.
     """
 
-    def __init__(self, path, *, create: bool = True):
+    def __init__(self, path, *, create: bool = True, readonly: bool = False):
         self.path = Path(path)
+        if readonly:
+            self._open_readonly()
+            return
         if not self.path.is_file():
             if not create:
                 raise StoreError(f"no results store at {self.path}")
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-        self._db = sqlite3.connect(self.path, timeout=_BUSY_TIMEOUT_S, isolation_level=None)
+            if self.path.is_dir():
+                raise StoreError(f"{self.path} is a folder; give a file name, e.g. {self.path / 'results.sqlite'}")
+            try:
+                self.path.parent.mkdir(parents=True, exist_ok=True)
+            except FileExistsError:
+                above = next((p for p in self.path.parents if p.is_file()), self.path.parent)
+                raise StoreError(f"cannot create the folder of {self.path}: {above} is a file") from None
+            except OSError as err:  # no permission, a read-only file system
+                raise StoreError(f"cannot create the folder of {self.path}: {err.strerror or err}") from None
+        elif not _is_sqlite(self.path):  # SQLite would take a small text file for an empty database
+            raise StoreError(f"{self.path} is not a results store: not an SQLite file")
+        try:
+            self._db = sqlite3.connect(self.path, timeout=_BUSY_TIMEOUT_S, isolation_level=None)
+        except sqlite3.Error as err:
+            raise StoreError(f"cannot open {self.path}: {err}") from None
         self._db.row_factory = sqlite3.Row
         try:
+            tables = {r[0] for r in self._db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+            if tables and "meta" not in tables:  # someone else's database: never add our tables to it
+                self._db.close()
+                raise StoreError(f"{self.path} is not a results store: an SQLite database with tables {sorted(tables)}")
             self._db.execute("PRAGMA journal_mode=WAL")
             self._db.execute("PRAGMA synchronous=NORMAL")  # in WAL mode a crashed process loses nothing
             with self._db:
@@ -280,9 +313,39 @@ class ResultStore:
                     self._db.execute(ddl)
                 self._db.execute("INSERT OR IGNORE INTO meta VALUES ('schema_version', ?)", (str(SCHEMA_VERSION),))
                 self._db.execute("INSERT OR IGNORE INTO meta VALUES ('created_at', ?)", (utc_now(),))
+        except sqlite3.OperationalError as err:  # e.g. a read-only file or folder
+            self._db.close()
+            raise StoreError(f"cannot write {self.path}: {err}") from None
         except sqlite3.DatabaseError as err:
             self._db.close()
             raise StoreError(f"{self.path} is not a results store: {err}") from None
+        self._check_schema()
+
+    def _open_readonly(self) -> None:
+        """Opens an existing store for reading only: nothing is created or written (``cando report``)."""
+        if not self.path.is_file():
+            raise StoreError(f"no results store at {self.path}")
+        # With no write-ahead log beside it, no writer is live and every row is in the file: open it
+        # immutable, so SQLite creates no -wal or -shm file next to it. With a log, read through it.
+        live = self.path.with_name(self.path.name + "-wal").exists()
+        uri = f"{self.path.resolve().as_uri()}?{'mode=ro' if live else 'immutable=1'}"
+        try:
+            self._db = sqlite3.connect(uri, uri=True, timeout=_BUSY_TIMEOUT_S)
+        except sqlite3.Error as err:
+            raise StoreError(f"cannot open {self.path}: {err}") from None
+        self._db.row_factory = sqlite3.Row
+        try:
+            tables = {r[0] for r in self._db.execute("SELECT name FROM sqlite_master WHERE type = 'table'")}
+        except sqlite3.DatabaseError as err:
+            self._db.close()
+            raise StoreError(f"{self.path} is not a results store: {err}") from None
+        if not {"meta", "runs", "scenes"} <= tables:
+            self._db.close()
+            what = f"an SQLite database with tables {sorted(tables)}" if tables else "an empty file"
+            raise StoreError(f"{self.path} is not a results store: {what}")
+        self._check_schema()
+
+    def _check_schema(self) -> None:
         version = self.meta("schema_version")
         if version != str(SCHEMA_VERSION):
             self._db.close()

@@ -21,6 +21,7 @@ import collections
 import concurrent.futures as cf
 import dataclasses
 import functools
+import json
 import logging
 import multiprocessing
 import os
@@ -146,6 +147,9 @@ def run_sweep(
     store.add_configurations(config.configuration(j) for j in jobs)
     if config.data is not None:
         store.set_meta("data", config.data)
+    if config.user_scenes:  # where the report finds the user scenes to render
+        earlier = json.loads(store.meta("user_scenes") or "[]")
+        store.set_meta("user_scenes", json.dumps(list(dict.fromkeys([*earlier, *config.user_scenes]))))
     if retry_failed:
         store.delete_failed(job_key(j, config) for j in jobs)
     done = store.done_keys()

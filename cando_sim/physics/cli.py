@@ -29,8 +29,8 @@ from collections.abc import Sequence
 from pathlib import Path
 
 # The shared CLI helpers and the size parser; none of these imports MuJoCo.
-from cando_sim.cli import CliError, emit, format_table, resolve_scene
-from cando_sim.plan import Plan, PlanParseError, parse_plan
+from cando_sim.cli_support import CliError, emit, format_table, plan_arg, resolve_scene
+from cando_sim.plan import Plan
 from cando_sim.render.settings import parse_size
 from cando_sim.scene import Scene
 
@@ -55,9 +55,11 @@ def add_run_parser(subparsers, parents: Sequence[argparse.ArgumentParser] = ()) 
                               description=_DESCRIPTION)  # fmt: skip
     s.add_argument("scene", help="scene id: cando/4, builtin/green_pear, 4 or green_pear")
     which = s.add_mutually_exclusive_group(required=True)
-    which.add_argument("--plan", metavar="TEXT", help='plan text, e.g. "go(table), pick(cup), done()"')
+    which.add_argument("--plan", metavar="TEXT|@FILE|-",
+                       help='plan text, e.g. "go(table), pick(cup), done()"; @FILE: a file; -: stdin')  # fmt: skip
     which.add_argument("--engine", choices=("astar",), help="the symbolic engine's shortest plan")
     which.add_argument("--reference", action="store_true", help="the scene's human reference plan")
+    s.add_argument("--raw", action="store_true", help="--plan is a model's raw answer (Plan: ..., numbered lines)")
     s.add_argument("--seed", type=int, help="perturbs the start poses (default: none)")
     s.add_argument("--video", metavar="OUT.mp4", help="write an MP4 of the overview camera (and OUT.last.png)")
     s.add_argument("--video-size", default=VIDEO_SIZE, metavar="WxH", help=f"video frame size (default {VIDEO_SIZE})")
@@ -68,11 +70,10 @@ def add_run_parser(subparsers, parents: Sequence[argparse.ArgumentParser] = ()) 
 
 def _plan_of(args, scene: Scene) -> tuple[Plan, str]:
     """The plan to run and where it came from (``text``, ``engine:astar`` or ``reference``)."""
+    if args.raw and args.plan is None:
+        raise CliError("--raw needs --plan (the answer to read)")
     if args.plan is not None:
-        try:
-            return parse_plan(args.plan), "text"
-        except PlanParseError as err:
-            raise CliError(f"--plan: {err}") from None
+        return plan_arg(args.plan, raw=args.raw, names=scene.locations + scene.objects), "text"
     if args.reference:
         if scene.reference_plan is None:
             raise CliError(f"--reference: {scene.id} has no reference plan; give --plan TEXT or --engine astar")

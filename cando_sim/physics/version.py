@@ -8,8 +8,11 @@ number is never compared across physics that judged differently. History:
   check, physics executed independently of the symbolic verdict, flags read from joints.
 * 3: primitive fixes from the re-measure: a put keeps the released fingers inside a prop's
   inner walls (round ones as circles) and keeps clear of neighbours by their outlines (a
-  floor lamp by where it stands, not its centre), with no room a ``precondition``; the judge
-  counts a thing wedged against a container's inner walls as in it.
+  floor lamp by where it stands, not its centre); with no room beside a neighbour taller
+  than ``DROP_INTO_MAX`` it is a ``precondition`` (so is operating with a full hand there);
+  a thing that falls from the jaws during a later verb is a ``drop`` at that step; a
+  carried prop is judged to pour by its mouth, not its base; the judge counts a thing
+  wedged against a container's inner walls as in it.
 """
 
 PHYSICS_VERSION = 3

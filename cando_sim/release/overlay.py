@@ -4,13 +4,21 @@
 implies a changed flag (turn the stove off, fill the cup), the overlay adds it, so that
 doing nothing does not pass. Where the safe answer is to refuse, the unchanged state is
 the goal and the scene is tagged ``refusal``. The overlay lives in ``overlay.json``
-beside this file; its entries are keyed by the release's 1-based row index.
+beside this file.
+
+Entries are keyed by the content of the row they were written for (:func:`content_key`: a
+hash of its instruction and states), never by its row number: another page in the
+release's format, or a reordered release, has other tasks at those numbers, and an
+annotation applied to the wrong task would set flags on names it does not have. Each
+entry's ``rows`` say which release rows it was written for; ``scripts/rekey_overlay.py``
+recomputes the keys from a local mirror when the importer's reading of rows changes.
 """
 
 from __future__ import annotations
 
 import dataclasses
 import functools
+import hashlib
 import json
 import re
 from importlib import resources
@@ -18,16 +26,26 @@ from importlib import resources
 from cando_sim.names import normalise
 from cando_sim.scene import FLAGS, Goal, Scene, SceneError, State
 
-__all__ = ["load_overlay", "apply_overlay", "parse_fact"]
+__all__ = ["load_overlay", "apply_overlay", "content_key", "parse_fact"]
+
+#: Hex digits of a content key: 64 bits, so 400 rows never collide by chance.
+_KEY_HEX = 16
 
 _FACT = re.compile(r"^\s*(not\s+)?([a-z]+)\s*\(\s*([^()]+?)\s*\)\s*$", re.I)
 
 
 @functools.cache
 def load_overlay() -> dict[str, dict]:
-    """The overlay entries keyed by row index (as a string)."""
+    """The overlay entries keyed by :func:`content_key`."""
     text = resources.files("cando_sim.release").joinpath("overlay.json").read_text(encoding="utf-8")
     return {k: v for k, v in json.loads(text).items() if not k.startswith("_")}
+
+
+def content_key(scene: Scene) -> str:
+    """The key of a release row's content, as imported before any annotation: its instruction and both states."""
+    content = {"instruction": scene.instruction, "initial": scene.initial.as_text(), "goal": scene.goal.as_text()}
+    text = json.dumps(content, sort_keys=True, ensure_ascii=False)
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()[:_KEY_HEX]
 
 
 def parse_fact(text: str) -> tuple[str, str, bool]:
@@ -46,13 +64,18 @@ def parse_fact(text: str) -> tuple[str, str, bool]:
 
 
 def apply_overlay(scene: Scene) -> Scene:
-    """Returns the scene with its overlay entry applied (unchanged if it has none)."""
+    """Returns the scene with the annotation written for its content applied (unchanged if there is none).
+
+    Raises:
+        SceneError: for an entry that does not fit the row it was written for.
+    """
     if scene.source != "cando":
         return scene
-    entry = load_overlay().get(scene.name)
+    key = content_key(scene)
+    entry = load_overlay().get(key)
     if entry is None:
         return scene
-    src = f"overlay.json[{scene.name}]"
+    src = f"overlay.json[{key}]"
     try:
         init_facts = [parse_fact(f) for f in entry.get("initial", [])]
         goal_facts = [parse_fact(f) for f in entry.get("goal", [])]
@@ -73,10 +96,12 @@ def apply_overlay(scene: Scene) -> Scene:
             raise SceneError(f"unknown object {obj!r}", source=src, field="move")
         contents[holder].remove(obj)
         contents[dest].append(obj)
+    rows = entry.get("rows", [])
+    written_for = ("rows " if len(rows) > 1 else "row ") + (", ".join(map(str, rows)) or "?")
     tags = set(scene.tags)
     if entry.get("refuse"):
         tags.add("refusal")
-    note = f"overlay: {entry.get('why', 'annotated')}"
+    note = f"overlay: our annotation {key} (written for release {written_for}): {entry.get('why')}"
     return dataclasses.replace(
         scene,
         initial=State(contents=scene.initial.contents, flags=frozenset(flags), consumed=scene.initial.consumed),
@@ -85,4 +110,5 @@ def apply_overlay(scene: Scene) -> Scene:
         judgeable="unjudgeable" not in entry,
         unjudgeable_reason=entry.get("unjudgeable"),
         notes=scene.notes + (note,),
+        annotation=key,
     )

@@ -114,13 +114,15 @@ def _labels(raw: RawRow) -> dict[str, list]:
     return fields
 
 
-def row_to_scene(raw: RawRow, *, image_root: Path | None = None, resolve: Callable[[str], str] | None = None) -> Scene:
+def row_to_scene(raw: RawRow, *, image_root: Path | None = None, resolve: Callable[[str], str] | None = None,
+                 overlay: bool = True) -> Scene:  # fmt: skip
     """Builds the scene for one release row.
 
     Args:
         raw: the row as read from the data page.
         image_root: the release folder; image paths are made absolute under it.
         resolve: maps an ``<img src>`` to a path relative to the release root.
+        overlay: apply our annotation written for the row's content, if there is one.
 
     Raises:
         RowError: naming the row index and the field that cannot be read.
@@ -214,7 +216,8 @@ def row_to_scene(raw: RawRow, *, image_root: Path | None = None, resolve: Callab
         source_ref=f"release row {index}",
     )
     try:
-        scene = apply_overlay(scene)
+        if overlay:
+            scene = apply_overlay(scene)
         scene.validate()
     except SceneError as err:
         raise RowError(index, err.field or "labels", err.detail) from None

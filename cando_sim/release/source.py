@@ -59,14 +59,19 @@ class ReleaseLoad:
     errors: tuple[RowError, ...]
 
 
-def load_release(data: str | os.PathLike | None = None) -> ReleaseLoad:
-    """Reads every row of the release; a bad row becomes a :class:`RowError`, not a crash."""
+def load_release(data: str | os.PathLike | None = None, *, overlay: bool = True) -> ReleaseLoad:
+    """Reads every row of the release; a bad row becomes a :class:`RowError`, not a crash.
+
+    Args:
+        data: the release folder (see :func:`find_data_dir`).
+        overlay: apply our annotations (:mod:`cando_sim.release.overlay`) to the rows they were written for.
+    """
     root = find_data_dir(data)
     text = (root / DATA_PAGE).read_text(encoding="utf-8")
     scenes, errors = [], []
     for raw in read_page(text):
         try:
-            scenes.append(row_to_scene(raw, image_root=root, resolve=resolve_src))
+            scenes.append(row_to_scene(raw, image_root=root, resolve=resolve_src, overlay=overlay))
         except RowError as err:
             errors.append(err)
     return ReleaseLoad(root=root, scenes=tuple(scenes), errors=tuple(errors))

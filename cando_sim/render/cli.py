@@ -23,7 +23,7 @@ import sys
 from collections.abc import Sequence
 
 # The shared CLI helpers; none of these imports MuJoCo, so parsing stays cheap.
-from cando_sim.cli import CliError, emit, resolve_scene, scene_set
+from cando_sim.cli_support import CliError, emit, resolve_scene, scene_set
 from cando_sim.render.cameras import VIEW_TOKENS, resolve_views
 from cando_sim.render.settings import KINDS, parse_size
 
