@@ -19,11 +19,11 @@ from __future__ import annotations
 from typing import Any
 
 from cando_sim import names
+from cando_sim.answers import StateParse, parse_plan_output, parse_state_block, parse_states
 from cando_sim.planning import PlannerOutput, PlanningTask
 from cando_sim.scene import Category, Goal, Scene, SceneError, State, assign_goal, index_instances, label_of
 from cando_sim.symbolic import engine
 from policies.model import ModelError
-from policies.parsing import StateParse, parse_plan_output, parse_state_block, parse_states
 from policies.prompts import Strategy, build_messages
 from policies.strategies import CallLog, _OnePass, plan_output, task_names
 

@@ -50,13 +50,13 @@ import random
 import re
 from typing import Any
 
+from cando_sim.answers import extract_actions, find_state_section, parse_state_block, unknown_names
 from cando_sim.plan import Action, Plan, PlanParseError, format_plan, parse_plan
 from cando_sim.planning import Demonstration, PlannerOutput, PlanningTask
 from cando_sim.scene import Scene
 from cando_sim.symbolic.executor import NativeExecutor
 from policies.model import ChatModel, Message, ModelError
 from policies.neuroground import GroundingError, scene_from_states
-from policies.parsing import extract_actions, find_state_section, parse_state_block, unknown_names
 from policies.prompts import system_text, task_block
 from policies.strategies import CallLog, ModelHandle, task_names
 

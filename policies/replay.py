@@ -20,11 +20,11 @@ import dataclasses
 from pathlib import Path
 from typing import Any
 
+from cando_sim.answers import parse_plan_output
 from cando_sim.jsonl import JsonlError, read_jsonl
 from cando_sim.planning import PlannerOutput, PlanningTask
 from cando_sim.scene import Scene
 from policies.neuroground import ground_answer
-from policies.parsing import parse_plan_output
 from policies.strategies import plan_output, task_names
 
 __all__ = ["ReplayError", "Record", "read_records", "ReplayPlanner"]

@@ -19,10 +19,10 @@ import dataclasses
 from collections.abc import Sequence
 from typing import Any
 
+from cando_sim.answers import PlanParse, parse_plan_output
 from cando_sim.planning import PlannerOutput, PlanningTask
 from cando_sim.scene import Scene
 from policies.model import ChatModel, Completion, Message, ModelError
-from policies.parsing import PlanParse, parse_plan_output
 from policies.prompts import Strategy, build_messages
 
 __all__ = ["ModelHandle", "CallLog", "plan_output", "task_names", "DirectPlanner", "ChainOfThoughtPlanner"]

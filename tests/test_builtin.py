@@ -4,6 +4,7 @@ import collections
 import json
 
 import pytest
+from scene_texts import BALL_SCENE
 
 from cando_sim.builtin import load_builtin, load_scene_file, schema
 from cando_sim.plan import parse_plan
@@ -47,19 +48,7 @@ def test_schema_is_published_json_schema():
     assert schema()["$schema"].startswith("https://json-schema.org/")
 
 
-GOOD = """format: cando-scene/1
-name: {name}
-category: physical
-aspect: size
-instruction: Hand me the smaller ball.
-initial:
-  table: [small red ball, large blue ball]
-  user: []
-goal:
-  table: [large blue ball]
-  user: [small red ball]
-plan: go(table), pick(small red ball), go(user), put(small red ball), done()
-"""
+GOOD = BALL_SCENE
 
 
 @pytest.mark.parametrize(

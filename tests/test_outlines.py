@@ -12,7 +12,7 @@ from cando_sim.physics.outlines import Outline, outline_of, rect_gap
 
 
 def _rect(x, y, hx, hy, yaw=0.0) -> Outline:
-    return Outline(np.array([x, y]), math.hypot(hx, hy), (hx, hy), yaw)
+    return Outline(np.array([x, y]), half=(hx, hy), yaw=yaw)
 
 
 @pytest.mark.parametrize(

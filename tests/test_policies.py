@@ -9,6 +9,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from cando_sim.answers import parse_plan_output, parse_state_block, parse_states
 from cando_sim.plan import Action, Plan, format_plan, parse_plan
 from cando_sim.planning import PlannerOutput, choose_demonstration, make_task
 from cando_sim.scene import Goal
@@ -16,7 +17,6 @@ from cando_sim.symbolic.executor import NativeExecutor
 from policies.baselines import AStarPlanner, PerturbedPlanner, RandomPlanner, ReferencePlanner
 from policies.model import ModelError, ScriptedModel
 from policies.neuroground import NeuroGroundNoEnginePlanner, NeuroGroundPlanner, ground_answer, scene_from_states
-from policies.parsing import parse_plan_output, parse_state_block, parse_states
 from policies.prompts import EXAMPLE_HEADER, TASK_HEADER, Strategy, build_messages, render_prompt
 from policies.rap import RAPPlanner
 from policies.replay import ReplayError, ReplayPlanner

@@ -4,21 +4,11 @@ from __future__ import annotations
 
 import json
 
+from scene_texts import BALL_SCENE
+
 from cando_sim.scene_check import check_file
 
-GOOD = """format: cando-scene/1
-name: {name}
-category: physical
-aspect: size
-instruction: Hand me the smaller ball.
-initial:
-  table: [small red ball, large blue ball]
-  user: []
-goal:
-  table: [large blue ball]
-  user: [small red ball]
-plan: go(table), pick(small red ball), go(user), put(small red ball), done()
-"""
+GOOD = BALL_SCENE
 
 
 def _write(tmp_path, name, text):

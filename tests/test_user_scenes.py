@@ -3,25 +3,14 @@
 from __future__ import annotations
 
 import pytest
+from scene_texts import BALL_SCENE
 
 from cando_sim.catalog import load_scenes
 from cando_sim.scene import SceneError
 from cando_sim.symbolic.executor import NativeExecutor
 from cando_sim.user_scenes import ENV_VAR, is_scene_path, load_user_scenes
 
-SCENE = """format: cando-scene/1
-name: {name}
-category: physical
-aspect: size
-instruction: Hand me the smaller ball.
-initial:
-  table: [small red ball, large blue ball]
-  user: []
-goal:
-  table: [large blue ball]
-  user: [small red ball]
-plan: go(table), pick(small red ball), go(user), put(small red ball), done()
-"""
+SCENE = BALL_SCENE
 
 
 def write(folder, name, extra="", stem=None):

@@ -24,22 +24,23 @@ class Outline:
 
     Attributes:
         center: (x, y) in metres, world frame.
-        radius: the circle's radius, or the rectangle's circumscribed radius, metres.
+        radius: the circle's radius, metres (0 for a rectangle).
         half: the rectangle's half extents along its own axes, metres; None for a circle.
         yaw: the rectangle's heading, radians.
     """
 
     center: np.ndarray
-    radius: float
+    radius: float = 0.0
     half: tuple[float, float] | None = None
     yaw: float = 0.0
 
-    def corners(self) -> np.ndarray:
-        """The rectangle's four corners (a circle's bounding square), world frame."""
-        hx, hy = self.half if self.half is not None else (self.radius, self.radius)
-        c, s = math.cos(self.yaw), math.sin(self.yaw)
-        local = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
-        return self.center + local @ np.array([[c, s], [-s, c]])
+
+def _corners(center, half, yaw: float) -> np.ndarray:
+    """A rectangle's four corners, world frame."""
+    hx, hy = half
+    c, s = math.cos(yaw), math.sin(yaw)
+    local = np.array([[hx, hy], [-hx, hy], [-hx, -hy], [hx, -hy]])
+    return np.asarray(center, float) + local @ np.array([[c, s], [-s, c]])
 
 
 def outline_of(spec, center, heading: float) -> Outline:
@@ -47,8 +48,7 @@ def outline_of(spec, center, heading: float) -> Outline:
     ex = spec.extents
     if spec.shape in _ROUND or (spec.shape in ("cylinder", "capsule") and spec.axis == "z"):
         return Outline(np.asarray(center[:2], float), ex[0] / 2)
-    half = (ex[0] / 2, ex[1] / 2)
-    return Outline(np.asarray(center[:2], float), math.hypot(*half), half, heading)
+    return Outline(np.asarray(center[:2], float), half=(ex[0] / 2, ex[1] / 2), yaw=heading)
 
 
 def _point_to_rect(points: np.ndarray, center, half, yaw: float) -> np.ndarray:
@@ -68,8 +68,7 @@ def rect_gap(center, half, yaw: float, other: Outline) -> float:
     """
     if other.half is None:  # a circle: its centre against the rectangle, less the radius
         return float(_point_to_rect(other.center, center, half, yaw)[0]) - other.radius
-    mine = Outline(np.asarray(center, float), math.hypot(*half), tuple(half), yaw)
-    a, b = mine.corners(), other.corners()
+    a, b = _corners(center, half, yaw), _corners(other.center, other.half, other.yaw)
     axes = [np.array([math.cos(t), math.sin(t)]) for t in (yaw, yaw + math.pi / 2, other.yaw, other.yaw + math.pi / 2)]
     overlap = np.inf
     for axis in axes:
