@@ -22,7 +22,17 @@ from cando_sim import names
 from cando_sim.plan import PlanParseError, parse_plan
 from cando_sim.release.overlay import parse_fact
 from cando_sim.resources import scenes_dir
-from cando_sim.scene import Category, Goal, Scene, SceneError, State, assign_goal, index_instances, label_of
+from cando_sim.scene import (
+    Category,
+    Goal,
+    Scene,
+    SceneError,
+    State,
+    assign_goal,
+    index_instances,
+    label_of,
+    nest_places,
+)
 
 __all__ = [
     "SUFFIXES",
@@ -102,6 +112,15 @@ def scene_problems(data: object, path: str | Path, *, user: bool) -> tuple[Scene
 
     initial = {names.normalise(k): [names.normalise(o) for o in v] for k, v in data["initial"].items()}
     goal = {names.normalise(k): [names.normalise(o) for o in v] for k, v in data["goal"].items()}
+    # A location listed in another location is a nested place (a tray on the counter).
+    placed: dict[str, dict[str, str]] = {"initial": {}, "goal": {}}
+    for key, contents in (("initial", initial), ("goal", goal)):
+        try:
+            stripped, placed[key] = nest_places(contents, initial)
+            contents.update(stripped)
+        except ValueError as err:
+            problem(str(err), key)
+    nested = set(placed["initial"]) | set(placed["goal"])
     ids = dict(zip(initial, index_instances(initial.values()), strict=True))
     goal_ids = None
     if set(goal) != set(initial):
@@ -140,12 +159,17 @@ def scene_problems(data: object, path: str | Path, *, user: bool) -> tuple[Scene
         problem(str(err), "plan")
     initial_facts, goal_facts = facts("initial"), facts("goal")
     overrides = {
-        "portable": resolve_names("portable", initial, [loc for loc in initial if names.is_portable_location(loc)]),
+        "portable": resolve_names(
+            "portable", initial, [n for n in initial if names.is_portable_location(n) or n in nested]
+        ),
         "spills": resolve_names("spills", objects, [o for o in objects if names.is_spill(label_of(o))]),
         "tools": resolve_names("tools", objects, [o for o in objects if names.is_wiping_tool(label_of(o))]),
         "heaters": resolve_names("heaters", initial, [loc for loc in initial if names.is_heater(loc)]),
         "on_top": resolve_names("on_top", initial, []),
     }
+    unlisted = sorted(nested - overrides["portable"])
+    if unlisted:
+        problem(f"{unlisted} stand in other locations, so they must be portable too", "portable")
     if problems:
         return None, problems
 
@@ -164,8 +188,13 @@ def scene_problems(data: object, path: str | Path, *, user: bool) -> tuple[Scene
         initial=State(
             contents={k: tuple(v) for k, v in ids.items()},
             flags=frozenset((f, n) for f, n, v in initial_facts if v),
+            placed=placed["initial"],
         ),
-        goal=Goal(contents={k: tuple(v) for k, v in goal_ids.items()}, flags={(f, n): v for f, n, v in goal_facts}),
+        goal=Goal(
+            contents={k: tuple(v) for k, v in goal_ids.items()},
+            flags={(f, n): v for f, n, v in goal_facts},
+            placed=placed["goal"],
+        ),  # fmt: skip
         **overrides,
         reference_plan=plan,
         tags=frozenset(tags),

@@ -9,7 +9,10 @@ Vocabulary:
   * an *object* is a thing that sits in exactly one location, or is held, or is
     consumed (a spill wiped away);
   * a *portable* location is a location that is also a prop: ``pick(plate)`` carries
-    the plate with its contents;
+    the plate with its contents. It stands on a stand of its own, or, when a state lists
+    it in another location (``counter[tray, teacup]``), in that location: a *nested
+    place*. Its placement is :attr:`State.placed` (where it stands) and
+    :attr:`Goal.placed` (where it must end); a goal that does not list it leaves it free;
   * *flags* are boolean facts about an object or a location: ``on``, ``open``,
     ``filled``, ``heated``.
 
@@ -38,6 +41,7 @@ __all__ = [
     "label_of",
     "index_instances",
     "assign_goal",
+    "nest_places",
 ]
 
 #: Boolean flags an object or location can carry.
@@ -90,6 +94,14 @@ def _frozen_map(m: Mapping) -> Mapping:
     return types.MappingProxyType(dict(m))
 
 
+def _contents_text(contents: Mapping[str, tuple[str, ...]], placed: Mapping[str, str]) -> list[str]:
+    lines = []
+    for loc, objs in contents.items():
+        names = [label_of(o) for o in objs] + [p for p, at in placed.items() if at == loc]
+        lines.append(f"{loc}[{', '.join(names)}]")
+    return lines
+
+
 @dataclasses.dataclass(frozen=True, eq=False)
 class State:
     """A symbolic state: what each location holds, which flags are set, what is gone.
@@ -99,25 +111,32 @@ class State:
             the scene has an entry (possibly empty).
         flags: the (flag, entity) pairs that are true; everything else is false.
         consumed: object ids that no longer exist (wiped spills).
+        placed: portable location -> the location it stands in (a tray on the counter).
+            A portable location not listed stands on its own stand (or is held).
     """
 
     contents: Mapping[str, tuple[str, ...]]
     flags: frozenset[tuple[str, str]] = frozenset()
     consumed: frozenset[str] = frozenset()
+    placed: Mapping[str, str] = dataclasses.field(default_factory=dict)
 
     def __post_init__(self):
         object.__setattr__(self, "contents", _frozen_map(self.contents))
+        object.__setattr__(self, "placed", _frozen_map(self.placed))
 
     def location_of(self, obj: str) -> str | None:
-        """The location holding ``obj``, or None if it is held or consumed."""
+        """The location holding ``obj`` (an object id or a placed portable location), or None
+        if it is held, consumed, or a portable location on its own stand."""
+        if obj in self.placed:
+            return self.placed[obj]
         for loc, objs in self.contents.items():
             if obj in objs:
                 return loc
         return None
 
     def as_text(self) -> list[str]:
-        """The release's ``location[obj, obj]`` form, one string per location."""
-        return [f"{loc}[{', '.join(label_of(o) for o in objs)}]" for loc, objs in self.contents.items()]
+        """The release's ``location[obj, obj]`` form, one string per location (placed places last)."""
+        return _contents_text(self.contents, self.placed)
 
     def __eq__(self, other):
         if not isinstance(other, State):
@@ -126,6 +145,7 @@ class State:
             {k: sorted(v) for k, v in self.contents.items()} == {k: sorted(v) for k, v in other.contents.items()}
             and self.flags == other.flags
             and self.consumed == other.consumed
+            and dict(self.placed) == dict(other.placed)
         )
 
     __hash__ = None
@@ -137,18 +157,25 @@ class Goal:
 
     Containment is exact, as the paper defines validity: every object must end in its
     goal location, and an object of the initial state that the goal does not list must
-    be consumed. Flags are partial: only the listed (flag, entity) values are required.
+    be consumed. A portable location the goal lists in a location (``user[tray]``) must
+    end there; one it does not list may end anywhere. Flags are partial: only the listed
+    (flag, entity) values are required.
     """
 
     contents: Mapping[str, tuple[str, ...]]
     flags: Mapping[tuple[str, str], bool] = dataclasses.field(default_factory=dict)
+    placed: Mapping[str, str] = dataclasses.field(default_factory=dict)
 
     def __post_init__(self):
         object.__setattr__(self, "contents", _frozen_map(self.contents))
         object.__setattr__(self, "flags", _frozen_map(self.flags))
+        object.__setattr__(self, "placed", _frozen_map(self.placed))
 
     def location_of(self, obj: str) -> str | None:
-        """The goal location of ``obj``; None means it must be consumed."""
+        """The goal location of ``obj``; None means it must be consumed (an object) or may
+        end anywhere (a portable location)."""
+        if obj in self.placed:
+            return self.placed[obj]
         for loc, objs in self.contents.items():
             if obj in objs:
                 return loc
@@ -156,7 +183,7 @@ class Goal:
 
     def as_text(self) -> list[str]:
         """The release's ``location[obj, obj]`` form, plus one line per required flag."""
-        lines = [f"{loc}[{', '.join(label_of(o) for o in objs)}]" for loc, objs in self.contents.items()]
+        lines = _contents_text(self.contents, self.placed)
         for (flag, entity), value in self.flags.items():
             lines.append(f"{flag}({entity})" if value else f"not {flag}({entity})")
         return lines
@@ -164,9 +191,11 @@ class Goal:
     def __eq__(self, other):
         if not isinstance(other, Goal):
             return NotImplemented
-        return {k: sorted(v) for k, v in self.contents.items()} == {
-            k: sorted(v) for k, v in other.contents.items()
-        } and dict(self.flags) == dict(other.flags)
+        return (
+            {k: sorted(v) for k, v in self.contents.items()} == {k: sorted(v) for k, v in other.contents.items()}
+            and dict(self.flags) == dict(other.flags)
+            and dict(self.placed) == dict(other.placed)
+        )
 
     __hash__ = None
 
@@ -263,7 +292,18 @@ class Scene:
             raise SceneError("duplicate object ids", source=src, field="objects")
         clash = locs & {label_of(o) for o in objs}
         if clash:
+            # A name both placed and a place is a nested place (State.placed), never an object too.
             raise SceneError(f"names used both as location and object: {sorted(clash)}", source=src, field="objects")
+        for field, placed in (("initial", self.initial.placed), ("goal", self.goal.placed)):
+            for p, at in placed.items():
+                if p not in self.portable:
+                    raise SceneError(f"{p!r} stands in {at!r}, but is not a portable location", source=src,
+                                     field=field)  # fmt: skip
+                if at not in locs:
+                    raise SceneError(f"{p!r} stands in unknown location {at!r}", source=src, field=field)
+            cycle = _placement_cycle(placed)
+            if cycle:
+                raise SceneError(f"places stand in each other: {' in '.join(cycle)}", source=src, field=field)
         for field, contents in (("initial", self.initial.contents), ("goal", self.goal.contents)):
             if set(contents) != locs:
                 missing = sorted(locs - set(contents))
@@ -296,6 +336,54 @@ class Scene:
             bad = sorted(set(group) - pool)
             if bad:
                 raise SceneError(f"unknown names {bad}", source=src, field=name)
+
+
+def _placement_cycle(placed: Mapping[str, str]) -> list[str]:
+    """A chain of placements that returns to where it started (``[tray, plate, tray]``), or []."""
+    for start in placed:
+        chain, at = [start], placed[start]
+        while at in placed and at not in chain:
+            chain.append(at)
+            at = placed[at]
+        if at in chain:
+            return chain[chain.index(at) :] + [at]
+    return []
+
+
+def nest_places(
+    contents: Mapping[str, list[str]], locations: Iterable[str]
+) -> tuple[dict[str, list[str]], dict[str, str]]:
+    """Splits the places written inside other places out of a state's written contents.
+
+    A name that is a location of the scene and is also listed in a location
+    (``counter[tray, teacup]`` with a ``tray[...]`` location) is a nested place: it
+    stands in that location, and it is never an object too.
+
+    Returns:
+        The contents without the nested places, and place -> the location it stands in.
+
+    Raises:
+        ValueError: for a place listed in two locations, twice, or inside itself.
+    """
+    locations = set(locations)
+    objects: dict[str, list[str]] = {}
+    placed: dict[str, str] = {}
+    for loc, names in contents.items():
+        objects[loc] = []
+        for name in names:
+            if name not in locations:
+                objects[loc].append(name)
+            elif name == loc:
+                raise ValueError(f"{name!r} is listed inside itself")
+            elif name in placed:
+                twice = "twice" if placed[name] == loc else f"in both {placed[name]!r} and {loc!r}"
+                raise ValueError(f"{name!r} is a place that stands in one location, but is listed {twice}")
+            else:
+                placed[name] = loc
+    cycle = _placement_cycle(placed)
+    if cycle:
+        raise ValueError(f"places stand in each other: {' in '.join(cycle)}")
+    return objects, placed
 
 
 def index_instances(groups: Iterable[Iterable[str]]) -> list[list[str]]:

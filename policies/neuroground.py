@@ -21,7 +21,17 @@ from typing import Any
 from cando_sim import names
 from cando_sim.answers import StateParse, parse_plan_output, parse_state_block, parse_states
 from cando_sim.planning import PlannerOutput, PlanningTask
-from cando_sim.scene import Category, Goal, Scene, SceneError, State, assign_goal, index_instances, label_of
+from cando_sim.scene import (
+    Category,
+    Goal,
+    Scene,
+    SceneError,
+    State,
+    assign_goal,
+    index_instances,
+    label_of,
+    nest_places,
+)
 from cando_sim.symbolic import engine
 from policies.model import ModelError
 from policies.prompts import Strategy, build_messages
@@ -43,10 +53,10 @@ def _collect(state: StateParse, locations: set[str], objects: set[str], which: s
             problems.append(f"{which}: {loc!r} is {kind}")
             continue
         for o in objs:
-            if o not in objects:
-                kind = "a location, not an object" if o in locations else "not an object of the task"
-                problems.append(f"{which}: {o!r} in {loc!r} is {kind}")
-        out.setdefault(loc, []).extend(o for o in objs if o in objects)
+            if o not in objects and o not in locations:
+                problems.append(f"{which}: {o!r} in {loc!r} is not an object of the task")
+        # A location listed in another is a nested place (a tray on the counter).
+        out.setdefault(loc, []).extend(o for o in objs if o in objects or o in locations)
     for flag, entity, _ in state.facts:
         if entity not in locations and entity not in objects:
             problems.append(f"{which}: flag {flag}({entity}) names something that is not in the task")
@@ -70,6 +80,11 @@ def scene_from_states(task: PlanningTask, initial: StateParse, goal: StateParse)
         raise GroundingError("; ".join(problems))
     init_names = {loc: init_names.get(loc, []) for loc in task.locations}
     goal_names = {loc: goal_names.get(loc, []) for loc in task.locations}
+    try:
+        init_names, init_placed = nest_places(init_names, task.locations)
+        goal_names, goal_placed = nest_places(goal_names, task.locations)
+    except ValueError as err:
+        raise GroundingError(f"states: {err}") from None
     ids = dict(zip(init_names, index_instances(init_names.values()), strict=True))
     try:
         goal_ids = assign_goal(ids, goal_names)
@@ -86,9 +101,16 @@ def scene_from_states(task: PlanningTask, initial: StateParse, goal: StateParse)
         initial=State(
             contents={k: tuple(v) for k, v in ids.items()},
             flags=frozenset((f, n) for f, n, v in initial.facts if v),
+            placed=init_placed,
         ),
-        goal=Goal(contents={k: tuple(v) for k, v in goal_ids.items()}, flags={(f, n): v for f, n, v in goal.facts}),
-        portable=frozenset(loc for loc in task.locations if names.is_portable_location(loc)),
+        goal=Goal(
+            contents={k: tuple(v) for k, v in goal_ids.items()},
+            flags={(f, n): v for f, n, v in goal.facts},
+            placed=goal_placed,
+        ),  # fmt: skip
+        portable=frozenset(
+            loc for loc in task.locations if names.is_portable_location(loc) or loc in init_placed or loc in goal_placed
+        ),
         spills=frozenset(o for o in all_ids if names.is_spill(label_of(o))),
         tools=frozenset(o for o in all_ids if names.is_wiping_tool(label_of(o))),
         heaters=frozenset(loc for loc in task.locations if names.is_heater(loc)),

@@ -13,7 +13,7 @@ initial:
 goal:
   stove: []
   small paper tray: [heavy cast-iron skillet]
-  dining table: [linen placemat]
+  dining table: [linen placemat, small paper tray]
   user: []
 plan: >-
   go(stove), pick(heavy cast-iron skillet), go(small paper tray), put(heavy cast-iron skillet),

@@ -19,7 +19,7 @@ goal:
   empty steel tin: [used frying oil]
   plastic bottle: []
   kitchen sink: []
-  stove: []
+  stove: [frying pan]
   user: []
 spills: [used frying oil]
 plan: >-
@@ -27,5 +27,5 @@ plan: >-
   go(stove), put(frying pan), done()
 tags: [pour, portable]
 notes: >-
-  Pouring from a held portable location moves its liquids into the target. Where the
-  pan ends up is not part of the symbolic goal; the reference plan puts it back anyway.
+  Pouring from a held portable location moves its liquids into the target. The pan is a
+  nested place in the goal: it must end on the stove, and both judges check it.

@@ -14,7 +14,7 @@ goal:
   white dinner plate: [leftover pasta]
   microwave: []
   dining table: [steel fork]
-  user: []
+  user: [white dinner plate]
 flags:
   goal: ["heated(leftover pasta)"]
 plan: >-
@@ -23,5 +23,5 @@ plan: >-
 tags: [portable, flags, heating]
 notes: >-
   The plate is a portable location: picking it carries the pasta, and waiting with the
-  plate in the running microwave heats what is on it. The plate's final place is not
-  part of the symbolic goal, only the heated pasta is.
+  plate in the running microwave heats what is on it. The goal places the plate itself
+  with the user (a nested place), so both judges check where it ends.

@@ -236,7 +236,8 @@ def cmd_judge(args) -> int:
     except PlacementError as err:
         raise CliError(f"--place: {err}") from None
     data = {"scene": scene.id, **data}
-    rows = [(o, v["location"] or "in no location", v["reason"]) for o, v in data["objects"].items()]
+    things = {**data["objects"], **data["props"]}
+    rows = [(o, v["location"] or "in no location", v["reason"]) for o, v in things.items()]
     mode = "as placed (static)" if args.static else "after settling"
     text = f"{scene.id}: judged {mode}, physics version {data['physics_version']}\n"
     text += format_table(rows, ("object", "location", "why"))

@@ -41,6 +41,9 @@ upright            things the catalogue marks ``keep_upright`` (bottles, glasses
 at rest            linear speed under :data:`AT_REST_SPEED`, angular under :data:`AT_REST_SPIN`
                    (relative to the prop it rests in, for a carried plate).
 released           no robot geom touches it; between both finger pads it is *held*.
+props as things    a prop (plate, tray) is judged by the same rules as an object, among the
+                   places whose face is below its centre of mass (never one it holds up); on
+                   its own stand it is in no location, as symbolically.
 fixed objects      appliances named as objects (``kitchen[oven]``) stand fixed in the room:
                    in the place whose face their footprint centre projects into.
 ``on``             a knob past ``controls.KNOB_ON_RAD``, read from its hinge.
@@ -110,12 +113,14 @@ class PhysicalState:
 
     Attributes:
         contents: location -> object ids physically in it.
-        held: the object id held between both pads, or None.
-        loose: object ids in no location (on the floor, fallen, toppled, still moving).
-        moving: object ids not at rest.
-        reasons: object id -> why it is where the judge puts it (or in no location).
+        held: the object id (or prop) held between both pads, or None.
+        loose: object ids and props in no location (on the floor, fallen, toppled, still moving).
+        moving: object ids and props not at rest.
+        reasons: object id or prop -> why it is where the judge puts it (or in no location).
         flags: the flags that hold: ``on``/``open`` read from joints, ``filled``/``heated``
             from the world facts.
+        placed: prop -> the location it stands in, for props neither on their own stand,
+            held, nor loose (as :attr:`cando_sim.scene.State.placed`).
     """
 
     contents: dict[str, tuple[str, ...]]
@@ -124,8 +129,12 @@ class PhysicalState:
     moving: tuple[str, ...]
     reasons: dict[str, str] = dataclasses.field(default_factory=dict)
     flags: frozenset = frozenset()
+    placed: dict[str, str] = dataclasses.field(default_factory=dict)
 
     def location_of(self, obj: str) -> str | None:
+        """The location holding an object id or a prop, or None."""
+        if obj in self.placed:
+            return self.placed[obj]
         for loc, objs in self.contents.items():
             if obj in objs:
                 return loc
@@ -199,6 +208,12 @@ class _Scan:
         self.world, self.physics, self.m, self.d = world, physics, m, d
         self.obj_body = {o: int(physics.bind(b).element_id) for o, b in world.objects.items()}
         self.body_obj = {v: k for k, v in self.obj_body.items()}
+        # Things the judge places: objects, and props (a plate, a tray) by their bodies.
+        props = {loc: int(physics.bind(p.body).element_id) for loc, p in world.places.items() if p.body is not None}
+        self.thing_body = {**self.obj_body, **props}
+        body_thing = {v: k for k, v in self.thing_body.items()}
+        self.stands = {int(physics.bind(p.stand).element_id): loc for loc, p in world.places.items()
+                       if p.stand is not None}  # fmt: skip
         self.support: dict[int, set[str]] = {}  # geom -> the places whose face it is
         for loc, place in world.places.items():
             for g in place.support_geoms:
@@ -214,12 +229,12 @@ class _Scan:
         self.floor = {g for g in range(m.ngeom) if m.geom_type[g] == 0}  # planes
         self._touched: dict[str, list[str]] = {}  # touched_places, per object
         # Per object: (other geom, normal pointing from the other geom to the object).
-        self.contacts: dict[str, list[tuple[int, np.ndarray]]] = {o: [] for o in world.objects}
+        self.contacts: dict[str, list[tuple[int, np.ndarray]]] = {o: [] for o in self.thing_body}
         for c in d.contact[: d.ncon]:
             g1, g2 = int(c.geom1), int(c.geom2)
             n = np.array(c.frame[:3])  # from geom1 towards geom2
             for a, b, sign in ((g1, g2, -1.0), (g2, g1, 1.0)):
-                o = self.body_obj.get(int(m.geom_bodyid[a]))
+                o = body_thing.get(int(m.geom_bodyid[a]))
                 if o is not None:
                     self.contacts[o].append((b, sign * n))
 
@@ -240,9 +255,9 @@ class _Scan:
         return any(self.m.geom_contype[g] == ROBOT_CONTYPE for g, _ in self.contacts[o])
 
     def lowest(self, o: str) -> float:
-        """World height of the lowest point of an object's collision geoms, metres."""
+        """World height of the lowest point of a thing's collision geoms, metres."""
         m, d = self.m, self.d
-        bid = self.obj_body[o]
+        bid = self.thing_body[o]
         low = math.inf
         for g in range(m.body_geomadr[bid], m.body_geomadr[bid] + m.body_geomnum[bid]):
             if m.geom_contype[g] == 0 and m.geom_conaffinity[g] == 0:
@@ -304,6 +319,10 @@ class _Scan:
     def on_floor(self, o: str) -> bool:
         return any(g in self.floor for g, _ in self.contacts[o])
 
+    def on_stand(self, p: str) -> bool:
+        """Whether a prop rests on its own stand."""
+        return any(self.stands.get(g) == p for g, _ in self.contacts[p])
+
 
 def read_state(world, physics, facts: WorldFacts | None = None) -> PhysicalState:
     """Judges the current physics state in symbolic terms, by the rules in the module docstring.
@@ -319,28 +338,28 @@ def read_state(world, physics, facts: WorldFacts | None = None) -> PhysicalState
     faces = {loc: face_of(world, physics, loc) for loc in world.places}
     on_top = frozenset(getattr(world.scene, "on_top", ()))
 
-    pad_touch = {o: {g for g, _ in scan.contacts[o] if g in scan.pads} for o in world.objects}
-    held = next((o for o, p in pad_touch.items() if len(p) == 2), None)
+    pad_touch = {o: {g for g, _ in scan.contacts[o] if g in scan.pads} for o in scan.thing_body}
+    held = next((o for o, p in pad_touch.items() if len(p) == 2), None)  # objects first, then props
 
     # Props first: a plate on a table puts its contents inside both faces, and the plate wins.
     order = sorted(world.places, key=lambda loc: world.places[loc].body is None)
 
     def com(o: str) -> np.ndarray:
-        return np.array(d.xipos[scan.obj_body[o]])
+        return np.array(d.xipos[scan.thing_body[o]])
 
     def speed(o: str) -> tuple[float, float]:
-        bid = scan.obj_body[o]
+        bid = scan.thing_body[o]
         vel = np.array(d.cvel[bid])  # (angular, linear)
         for g, _ in scan.contacts[o]:
             owner = scan.geom_owner(g)
-            if owner is not None and owner[0] == "place" and world.places[owner[1]].body is not None:
+            if owner is not None and owner[0] == "place" and owner[1] != o and world.places[owner[1]].body is not None:
                 # What rests on a carried plate is at rest on it: measure against the plate.
                 vel = vel - np.array(d.cvel[physics.bind(world.places[owner[1]].body).element_id])
                 break
         return float(np.linalg.norm(vel[3:])), float(np.linalg.norm(vel[:3]))
 
     moving = []
-    for o, bid in scan.obj_body.items():
+    for o, bid in scan.thing_body.items():
         if m.body_jntnum[bid] == 0 or o in facts.liquids:
             continue
         lin, ang = speed(o)
@@ -440,6 +459,30 @@ def read_state(world, physics, facts: WorldFacts | None = None) -> PhysicalState
     contents: dict[str, list[str]] = {loc: [] for loc in world.places}
     reasons: dict[str, str] = {}
     loose = []
+
+    def locate(o: str, places: list[str]) -> str | None:
+        """The first of ``places`` that holds ``o`` by its rule; else None, with the reason recorded."""
+        c = com(o)
+        why = []
+        for loc in places:
+            if not (loc in scan.touched_places(o) or faces[loc].outside_by(c) <= NEARBY):
+                continue
+            ok, reason = check(o, loc)
+            if ok:
+                reasons[o] = reason
+                return loc
+            why.append((loc not in scan.touched_places(o), faces[loc].outside_by(c), reason))
+        if scan.on_floor(o):
+            near = min(why, key=lambda w: (w[0], w[1]))[2] if why else ""
+            reasons[o] = "lying on the floor" + (f" ({near})" if near else "")
+        elif why:
+            reasons[o] = min(why, key=lambda w: (w[0], w[1]))[2]
+        elif not scan.contacts[o]:
+            reasons[o] = f"not supported: mid-air, {scan.lowest(o) * 100:.1f} cm above the floor"
+        else:
+            reasons[o] = "resting on nothing that is a place"
+        return None
+
     for o in world.objects:
         if o in facts.liquids:
             # A liquid's location is a world fact, moved by pour and cleared by wipe.
@@ -474,15 +517,7 @@ def read_state(world, physics, facts: WorldFacts | None = None) -> PhysicalState
             lin, ang = speed(o)
             reasons[o] = f"still moving ({lin:.2f} m/s, {ang:.2f} rad/s)"
             continue
-        found, why = None, []
-        candidates = [loc for loc in order if loc in scan.touched_places(o) or faces[loc].outside_by(c) <= NEARBY]
-        for loc in candidates:
-            ok, reason = check(o, loc)
-            if ok:
-                found = loc
-                reasons[o] = reason
-                break
-            why.append((loc not in scan.touched_places(o), faces[loc].outside_by(c), reason))
+        found = locate(o, order)
         spec = world.object_specs[o]
         # Set down on an open surface, an upright thing must stand; inside a container
         # (a bin, a box) things may lie as they fit.
@@ -493,19 +528,33 @@ def read_state(world, physics, facts: WorldFacts | None = None) -> PhysicalState
                 found = None
         if found is not None:
             contents[found].append(o)
-            continue
-        loose.append(o)
-        if o in reasons:
-            continue
-        if scan.on_floor(o):
-            near = min(why, key=lambda w: (w[0], w[1]))[2] if why else ""
-            reasons[o] = "lying on the floor" + (f" ({near})" if near else "")
-        elif why:
-            reasons[o] = min(why, key=lambda w: (w[0], w[1]))[2]
-        elif not scan.contacts[o]:
-            reasons[o] = f"not supported: mid-air, {scan.lowest(o) * 100:.1f} cm above the floor"
         else:
-            reasons[o] = "resting on nothing that is a place"
+            loose.append(o)
+
+    # Props (a plate, a tray) by the same rules: on their own stand, held, or in a place.
+    placed: dict[str, str] = {}
+    for p, place in world.places.items():
+        if place.body is None:
+            continue
+        if p == held:
+            reasons[p] = "held between both finger pads"
+        elif scan.robot_touches(p):
+            loose.append(p)
+            reasons[p] = "touching the robot, not released"
+        elif p in moving:
+            loose.append(p)
+            lin, ang = speed(p)
+            reasons[p] = f"still moving ({lin:.2f} m/s, {ang:.2f} rad/s)"
+        elif scan.on_stand(p):
+            reasons[p] = "on its own stand"
+        else:
+            # A place it holds up (a bowl standing on the tray) is above it, never around it.
+            below = [loc for loc in order if loc != p and faces[loc].support_z < com(p)[2]]
+            found = locate(p, below)
+            if found is not None:
+                placed[p] = found
+            else:
+                loose.append(p)
 
     flags = set(facts.flags())
     for (flag, entity), control in world.controls.items():
@@ -513,6 +562,7 @@ def read_state(world, physics, facts: WorldFacts | None = None) -> PhysicalState
             flags.add((flag, entity))
     return PhysicalState(
         contents={k: tuple(v) for k, v in contents.items()},
+        placed=placed,
         held=held,
         loose=tuple(loose),
         moving=tuple(moving),

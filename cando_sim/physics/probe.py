@@ -1,4 +1,6 @@
-"""Placing objects by hand and asking the judge: what ``cando judge`` and the judge's tests use.
+"""Placing objects and props by hand and asking the judge: what ``cando judge`` and the judge's tests use.
+
+A prop (a plate, a tray: a portable location) is placed and judged as an object is.
 
 A placement is ``OBJECT@LOCATION:DX,DY,DZ`` with an optional ``:ROLL,PITCH,YAW``:
 
@@ -96,10 +98,20 @@ def resolve(world, placement: Placement) -> str:
         )
     if placement.obj in world.objects:
         return placement.obj
+    if placement.obj in _props(world):
+        if placement.obj == placement.location:
+            raise PlacementError(f"{placement.obj} cannot be placed on itself")
+        return placement.obj
     ids = [o for o in world.objects if label_of(o) == placement.obj]
     if not ids:
-        raise PlacementError(f"unknown object {placement.obj!r} in this scene{_close(placement.obj, world.objects)}")
+        pool = [*world.objects, *_props(world)]
+        raise PlacementError(f"unknown object {placement.obj!r} in this scene{_close(placement.obj, pool)}")
     return ids[0]
+
+
+def _props(world) -> dict:
+    """Portable locations (a plate, a tray) by name: their bodies, placed as objects are."""
+    return {loc: p.body for loc, p in world.places.items() if p.body is not None}
 
 
 def _lowest(world, physics, obj: str) -> float:
@@ -109,12 +121,13 @@ def _lowest(world, physics, obj: str) -> float:
 def place(world, physics, placement: Placement, *, static: bool) -> str:
     """Puts one object where a placement says, at rest; returns its id."""
     obj = resolve(world, placement)
-    b = physics.bind(world.objects[obj])
+    body = world.objects[obj] if obj in world.objects else _props(world)[obj]
+    b = physics.bind(body)
     if b.jntnum == 0:
         raise PlacementError(f"{obj} stands fixed in the room; only free objects can be placed")
     face = face_of(world, physics, placement.location)
     support = face.support_z
-    joint = int(physics.bind(world.objects[obj]).jntadr)
+    joint = int(b.jntadr)
     qadr, vadr = int(physics.model.jnt_qposadr[joint]), int(physics.model.jnt_dofadr[joint])
     quat = np.zeros(4)
     mujoco.mju_euler2Quat(quat, np.radians(placement.euler_deg), "XYZ")
@@ -150,7 +163,8 @@ def judge_placed(world, placements: list[Placement], *, static: bool = False) ->
     """Builds a physics for ``world``, places the objects, settles (unless ``static``) and judges.
 
     Returns the ``cando judge --json`` document:
-    ``{"physics_version", "static", "objects": {id: {"location", "reason"}}, "locations": {...}}``.
+    ``{"physics_version", "static", "objects": {id: {"location", "reason"}}, "props": {...},
+    "locations": {...}}``; a prop on its own stand is in no location (as symbolically).
     """
     physics = world.physics()
     world.run(physics, PRE_SETTLE_S)
@@ -163,5 +177,6 @@ def judge_placed(world, placements: list[Placement], *, static: bool = False) ->
         "static": static,
         "placed": placed,
         "objects": {o: {"location": state.location_of(o), "reason": state.reasons.get(o, "")} for o in world.objects},
+        "props": {p: {"location": state.location_of(p), "reason": state.reasons.get(p, "")} for p in _props(world)},
         "locations": describe_locations(world, physics),
     }

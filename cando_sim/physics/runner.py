@@ -151,6 +151,15 @@ def _compare(world: World, expected, actual: PhysicalState) -> tuple[str, str] |
         if o not in placed and o not in expected.consumed and actual.held != o:
             where = actual.location_of(o)
             return "state", f"{o} is symbolically in the jaws, physically in {where or 'no location'}"
+    for p in sorted(world.scene.portable):
+        # Symbolically a prop stands in a location, or (unlisted) on its own stand or in the jaws.
+        want, now = expected.placed.get(p), actual.location_of(p)
+        if want != now or (want is None and p in actual.loose):
+            where = now or ("no location" if p in actual.loose else "its own stand or the jaws")
+            why = actual.reasons.get(p, "")
+            return "state", f"{p} is in {where}" + (f" ({why})" if why else "") + (
+                f", symbolically in {want}" if want else ", symbolically on its own stand or in the jaws"
+            )
     for flag, entity in sorted(_judged(world, expected.flags) ^ _judged(world, actual.flags)):
         want = (flag, entity) in expected.flags
         now, then = ("not " if want else ""), ("" if want else "not ")
@@ -260,6 +269,11 @@ class Episode:
                 why = final.reasons.get(o)
                 out.append(f"{o} in {now or 'no location'}" + (f" ({why})" if why and now != goal else "") +
                            f", goal {goal or 'gone'}")  # fmt: skip
+        for p, goal in self.scene.goal.placed.items():
+            now = final.location_of(p)
+            if goal != now:
+                why = final.reasons.get(p)
+                out.append(f"{p} in {now or 'no location'}" + (f" ({why})" if why else "") + f", goal {goal}")
         for (flag, entity), value in self.scene.goal.flags.items():
             target = _resolve(self.ctrl, self.world, entity, final) if entity not in self.world.places else entity
             if (flag, target) in _judged(self.world, final.flags | {(flag, target)}) and (
@@ -304,7 +318,7 @@ class Episode:
                 failed_step=self.failed_step,
                 final={
                     o: {"location": final.location_of(o), "reason": final.reasons.get(o, "")}
-                    for o in self.world.objects
+                    for o in (*self.world.objects, *sorted(self.scene.portable))
                 },  # fmt: skip
             ),
         )
@@ -377,9 +391,10 @@ def _effect(ctrl: Controller, world: World, action, target: str | None, state: P
     Returns (reason, detail) for a step that failed physically, or None.
     """
     verb = action.verb
-    if verb == "pick" and target in world.objects and state.held != target:
+    things = world.scene.portable | world.objects.keys()  # a prop is picked and put as a thing is
+    if verb == "pick" and target in things and state.held != target:
         return "slip", f"{target} is not between both pads after the pick ({state.reasons.get(target, '')})"
-    if verb == "put" and target in world.objects:
+    if verb == "put" and target in things:
         where = state.location_of(target)
         if where == ctrl.at:
             return None
@@ -389,7 +404,7 @@ def _effect(ctrl: Controller, world: World, action, target: str | None, state: P
         kind = "toppled" if why.startswith("toppled") else "drop" if target in state.moving else "misplaced"
         return kind, f"{target} is in no location after the put at {ctrl.at}: {why}"
     held = ctrl.holding
-    if verb not in ("pick", "put") and held in world.objects and state.held != held:
+    if verb not in ("pick", "put") and held in things and state.held != held:
         # The script still believes it carries it; the judge sees where it went.
         where = state.location_of(held) or "no location"
         return "drop", f"{held} fell out of the jaws during {action}: now in {where} ({state.reasons.get(held, '')})"

@@ -13,6 +13,10 @@ number is never compared across physics that judged differently. History:
   a thing that falls from the jaws during a later verb is a ``drop`` at that step; a
   carried prop is judged to pour by its mouth, not its base; the judge counts a thing
   wedged against a container's inner walls as in it.
+* 4: nested places: a prop that starts in another place (a tray on the counter) is built
+  there, and the judge places props as it places objects (on their own stand, held, or in
+  a place), so a pick or put of a prop is checked like an object's; ``go`` to a prop that
+  was moved drives to the fixed place it stands in now, not to its stand.
 """
 
-PHYSICS_VERSION = 3
+PHYSICS_VERSION = 4

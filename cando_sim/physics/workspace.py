@@ -160,6 +160,20 @@ class Workspace:
             if region.contains(p, margin=0.05):
                 yield p[2] + self.world.object_specs[o].extents[2] / 2
 
+    def placement_now(self, loc: str):
+        """Where the robot works at a place: a fixture's own placement; a prop's is that of the
+        fixed place it stands in now (read from its pose: a plate carried to the table is
+        worked from the table), else the one it was built with (its stand)."""
+        place = self.world.places[loc]
+        if place.body is None:
+            return place.placement
+        pos, _ = self.body_pose(place.body)
+        for other in self.world.places.values():
+            if other.body is None and (other.face or other.region).contains(pos, margin=REACH_MARGIN,
+                                                                            below=REACH_BELOW):  # fmt: skip
+                return other.placement
+        return place.placement
+
     # -- base and arm ----------------------------------------------------------------------
     def work_pose(self, target_xy: np.ndarray, *, height: float | None = None, skip: str | None = None):
         """Base pose and arm extension that put the gripper above ``target_xy``.
@@ -175,7 +189,8 @@ class Workspace:
             extension (metres).
         """
         place = self.world.places[self.at]
-        heading = place.placement.approach[2] if place.placement is not None else 0.0
+        placement = self.placement_now(self.at)
+        heading = placement.approach[2] if placement is not None else 0.0
         if height is not None and place.ceiling_z is None:
             tall = self._taller_than(height, skip, target_xy)
             if tall:
@@ -183,10 +198,10 @@ class Workspace:
                                                          SWING_ENOUGH), -abs(a))) + heading  # fmt: skip
         facing = np.array([math.cos(heading), math.sin(heading)])
         base = np.asarray(target_xy) - WORK_STANDOFF * facing
-        if place.placement is not None:
+        if placement is not None:
             # Deep in a big place, the base stops short of its front edge (the mast would hit
             # it) and the arm reaches further instead.
-            ax, ay, ayaw = place.placement.approach
+            ax, ay, ayaw = placement.approach
             square = np.array([math.cos(ayaw), math.sin(ayaw)])
             ahead = float(np.dot(base - np.array([ax, ay]), square)) - MAX_BASE_AHEAD
             if ahead > 0:

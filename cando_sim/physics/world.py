@@ -152,7 +152,8 @@ class Place:
         name: the location's name.
         kind: the catalogue kind (surface, container, prop, appliance, user, room).
         region: where its contents rest (fixed places); props compute theirs from their body.
-        placement: where the place stands on the ring (None for props and shelves).
+        placement: where the place stands on the ring; a prop's where it was built (on its
+            stand, or in the place it starts in) with that place's approach.
         body: the MJCF body of a prop location (a free body), else None.
         support_geoms: geoms that its contents rest on.
         parent: for a shelf, the fixture it belongs to.
@@ -177,6 +178,7 @@ class Place:
     # ``region`` stays the strip the arm works in.
     rule: str = "surface"  # "surface", "container" or "hanging"
     face: Region | None = None
+    stand: object | None = None  # a prop's own stand (its geom), where it starts unless nested
 
 
 @dataclasses.dataclass
@@ -395,6 +397,16 @@ class _WorldBuilder:
         self.turned = {o: h[0] > h[1] for o, h in self.obj_half.items()}
         self.footprint_of = {o: ((h[0], h[1]) if self.turned[o] else (h[1], h[0])) for o, h in self.obj_half.items()}
         self.loc_specs = {loc: self._spec_of(loc, "location") for loc in scene.locations}
+        # A nested place (a tray on the counter) stands in its holder's row, as an object
+        # would, and no stand of its own; a place the goal puts somewhere takes room there.
+        self.nested = dict(scene.initial.placed)
+        for p, at in scene.initial.placed.items():
+            self.contents[at].append(p)
+        for p, at in scene.goal.placed.items():
+            self.goal_contents[at].append(p)
+        for p in sorted(scene.portable):
+            if p not in self.obj_half:
+                self._size_prop(p)
         # Shelves ("second left floor of refrigerator") belong to one fixture per parent.
         # Other parts ("desk drawer", "desk left side") stand as fixtures of their own.
         self.shelves: dict[str, list[str]] = {}
@@ -418,8 +430,8 @@ class _WorldBuilder:
         fixtures = [
             loc for loc in scene.locations if not (loc in scene.portable or loc in in_shelves or loc in self.shelves)
         ]
-        # Props stand on stands of their own.
-        self.stands = [loc for loc in scene.locations if loc in scene.portable]
+        # Props stand on stands of their own, unless they start in another place.
+        self.stands = [loc for loc in scene.locations if loc in scene.portable and loc not in self.nested]
         self.ring_places = fixtures + list(self.shelves) + self.stands
         self.footprints = (
             [self._fixture_footprint(loc) for loc in fixtures]
@@ -472,9 +484,28 @@ class _WorldBuilder:
         return Footprint(width=width, depth=SHELF_FIXTURE_DEPTH)
 
     def _stand_footprint(self, loc: str) -> Footprint:
-        """A prop's stand, sized after the prop grows (its spec is replaced) for what it starts with."""
+        """A prop's stand, sized for the prop (grown for what it starts with by :meth:`_grow_prop`)."""
+        half = _half(self.loc_specs[loc])
+        return Footprint(
+            width=max(STAND_MIN_SIDE, 2 * half[1] + STAND_MARGIN_WIDTH),
+            depth=max(STAND_MIN_SIDE, 2 * half[0] + STAND_MARGIN_DEPTH),
+        )
+
+    def _size_prop(self, p: str) -> None:
+        """Grows a prop for what it holds, and sizes it as a thing that can stand in a row."""
+        self._grow_prop(p)
+        half = _half(self.loc_specs[p])
+        self.obj_half[p] = half
+        self.turned[p] = half[0] > half[1]
+        self.footprint_of[p] = (half[0], half[1]) if self.turned[p] else (half[1], half[0])
+
+    def _grow_prop(self, loc: str) -> None:
+        """Grows a prop (its spec is replaced) to hold what it starts with, nested places first."""
         # A prop grows to hold what it starts with (a laundry basket full of clothes): wider
         # along the robot's side first, deeper only by extra rows, so it all stays in reach.
+        for inner in self.contents[loc]:
+            if inner in self.scene.portable and inner not in self.obj_half:
+                self._size_prop(inner)
         sizes = self._row_sizes(self.contents[loc])
         half = _half(self.loc_specs[loc])
         if sizes:
@@ -488,11 +519,6 @@ class _WorldBuilder:
                     # Stretched unevenly, a round basket becomes a rectangular one.
                     spec = dataclasses.replace(spec, shape="box", size=tuple(spec.extents), profile=None)
                 self.loc_specs[loc] = spec.scaled(fx, fy, 1.0)
-                half = _half(self.loc_specs[loc])
-        return Footprint(
-            width=max(STAND_MIN_SIDE, 2 * half[1] + STAND_MARGIN_WIDTH),
-            depth=max(STAND_MIN_SIDE, 2 * half[0] + STAND_MARGIN_DEPTH),
-        )
 
     # -- 3. the ring and the room -----------------------------------------------------
 
@@ -523,9 +549,11 @@ class _WorldBuilder:
             frame = wb.add("body", name=f"place_{len(self.places)}", pos=(*placement.center, 0),
                            euler=(0, 0, placement.yaw))  # fmt: skip
             if loc in self.stands:
-                frame.add("geom", name=f"stand_{len(self.places)}", type="box", size=(fp.depth / 2, fp.width / 2,
-                          STAND_HEIGHT / 2), pos=(0, 0, STAND_HEIGHT / 2), rgba=STAND_RGBA)  # fmt: skip
+                stand = frame.add("geom", name=f"stand_{len(self.places)}", type="box", size=(fp.depth / 2,
+                                  fp.width / 2, STAND_HEIGHT / 2), pos=(0, 0, STAND_HEIGHT / 2),
+                                  rgba=STAND_RGBA)  # fmt: skip
                 self.places[loc] = _build_prop(self.root, loc, spec, placement, STAND_HEIGHT)
+                self.places[loc].stand = stand
             elif loc in self.shelves:
                 locs = self.shelves[loc]
                 held = [o for x in locs for o in self.contents[x] + self.goal_contents[x]]
@@ -545,7 +573,9 @@ class _WorldBuilder:
         self.fixed_objects: dict[str, tuple] = {}  # object id -> (body, its yaw, the yaw its place faces)
         self.liquids: dict[str, str] = {}
         self.puddles: dict[str, object] = {}
-        for loc, objs in self.contents.items():
+        # Holders first: a nested place is built while its holder's row is laid, then filled.
+        for loc in sorted(self.contents, key=self._nesting_depth):
+            objs = self.contents[loc]
             place = self.places.get(loc)
             if place is None:
                 continue
@@ -567,7 +597,18 @@ class _WorldBuilder:
                 yaw = place.region.yaw + (math.pi / 2 if self.turned[o] else 0.0)
                 if self.rng is not None:
                     yaw += self.rng.uniform(-START_NOISE_YAW, START_NOISE_YAW)
+                if o in self.nested:
+                    # The prop's frame faces the room as its holder does; the robot works it from there.
+                    at = Placement(center=(x, y), yaw=yaw, approach=place.placement.approach)
+                    self.places[o] = _build_prop(self.root, o, self.loc_specs[o], at, base)
+                    continue
                 self.bodies[o] = self._add_object(o, loc, place, (x, y, z), yaw)
+
+    def _nesting_depth(self, loc: str) -> int:
+        depth = 0
+        while loc in self.nested:
+            loc, depth = self.nested[loc], depth + 1
+        return depth
 
     def _add_object(self, o: str, loc: str, place: Place, pos: tuple, yaw: float):
         """An object's body at its start pose: a drawn level, a fixed thing, or a free body."""

@@ -24,7 +24,7 @@ import re
 from importlib import resources
 
 from cando_sim.names import normalise
-from cando_sim.scene import FLAGS, Goal, Scene, SceneError, State
+from cando_sim.scene import FLAGS, Goal, Scene, SceneError
 
 __all__ = ["load_overlay", "apply_overlay", "content_key", "parse_fact"]
 
@@ -104,8 +104,8 @@ def apply_overlay(scene: Scene) -> Scene:
     note = f"overlay: our annotation {key} (written for release {written_for}): {entry.get('why')}"
     return dataclasses.replace(
         scene,
-        initial=State(contents=scene.initial.contents, flags=frozenset(flags), consumed=scene.initial.consumed),
-        goal=Goal(contents={k: tuple(v) for k, v in contents.items()}, flags=goal_flags),
+        initial=dataclasses.replace(scene.initial, flags=frozenset(flags)),
+        goal=Goal(contents={k: tuple(v) for k, v in contents.items()}, flags=goal_flags, placed=scene.goal.placed),
         tags=frozenset(tags),
         judgeable="unjudgeable" not in entry,
         unjudgeable_reason=entry.get("unjudgeable"),

@@ -24,7 +24,17 @@ from cando_sim import names
 from cando_sim.plan import PlanParseError, parse_plan
 from cando_sim.release.overlay import apply_overlay
 from cando_sim.release.page import RawRow
-from cando_sim.scene import Category, Goal, Scene, SceneError, State, assign_goal, index_instances, label_of
+from cando_sim.scene import (
+    Category,
+    Goal,
+    Scene,
+    SceneError,
+    State,
+    assign_goal,
+    index_instances,
+    label_of,
+    nest_places,
+)
 
 __all__ = ["RowError", "row_to_scene", "parse_state_list", "split_aspect"]
 
@@ -167,6 +177,19 @@ def row_to_scene(raw: RawRow, *, image_root: Path | None = None, resolve: Callab
     for loc in init_names:
         goal_names.setdefault(loc, [])
     locations = list(init_names)
+    # A place listed in another (counter[tray, teacup] beside tray[...]) is a nested place.
+    try:
+        init_names, init_placed = nest_places(init_names, locations)
+    except ValueError as err:
+        raise RowError(index, "initial", str(err)) from None
+    try:
+        goal_names, goal_placed = nest_places(goal_names, locations)
+    except ValueError as err:
+        raise RowError(index, "end", str(err)) from None
+    for p in sorted(set(init_placed) | set(goal_placed)):
+        notes.append(f"labels: {p!r} is both a place and listed in a place: a portable place standing in "
+                     f"{init_placed.get(p, 'its own place')} at the start" +
+                     (f", in {goal_placed[p]} at the end" if p in goal_placed else ""))  # fmt: skip
 
     ids = index_instances(init_names.values())
     initial_ids = dict(zip(init_names, ids, strict=True))
@@ -192,10 +215,6 @@ def row_to_scene(raw: RawRow, *, image_root: Path | None = None, resolve: Callab
         except PlanParseError as err:
             notes.append(f"plan_human: unreadable, dropped ({err})")
 
-    overlap = set(locations) & {label_of(o) for o in objects}
-    if overlap:
-        raise RowError(index, "initial", f"names used both as location and object: {sorted(overlap)}")
-
     scene = Scene(
         id=f"cando/{index}",
         category=category,
@@ -203,9 +222,11 @@ def row_to_scene(raw: RawRow, *, image_root: Path | None = None, resolve: Callab
         instruction=instruction,
         locations=tuple(locations),
         objects=tuple(objects),
-        initial=State(contents={k: tuple(v) for k, v in initial_ids.items()}),
-        goal=Goal(contents={k: tuple(v) for k, v in goal_ids.items()}),
-        portable=frozenset(loc for loc in locations if names.is_portable_location(loc)),
+        initial=State(contents={k: tuple(v) for k, v in initial_ids.items()}, placed=init_placed),
+        goal=Goal(contents={k: tuple(v) for k, v in goal_ids.items()}, placed=goal_placed),
+        portable=frozenset(
+            loc for loc in locations if names.is_portable_location(loc) or loc in init_placed or loc in goal_placed
+        ),
         spills=spills,
         tools=frozenset(o for o in objects if names.is_wiping_tool(label_of(o))),
         heaters=frozenset(loc for loc in locations if names.is_heater(loc)),

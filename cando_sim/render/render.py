@@ -305,6 +305,9 @@ def _scene_content(scene: Scene) -> dict:
         "locations": list(scene.locations),
         "objects": list(scene.objects),
         "initial": {k: list(v) for k, v in scene.initial.contents.items()},
+        # Places are sized for the goal's contents too, and nested places stand in their holders.
+        "goal": {k: list(v) for k, v in scene.goal.contents.items()},
+        "placed": [sorted(scene.initial.placed.items()), sorted(scene.goal.placed.items())],
         "flags": sorted(scene.initial.flags),
         "consumed": sorted(scene.initial.consumed),
         "portable": sorted(scene.portable),

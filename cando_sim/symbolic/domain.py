@@ -310,6 +310,8 @@ def build_problem(scene: Scene, *, search: bool = False) -> SymbolicProblem:
         problem.set_initial_value(consumed(items[o]), True)
     for p in portables:
         problem.set_initial_value(portable(p), True)
+    for p, at in scene.initial.placed.items():
+        problem.set_initial_value(placed(places[p], places[at]), True)
     for o in liquids:
         problem.set_initial_value(spill(o), True)
 
@@ -329,10 +331,12 @@ def build_problem(scene: Scene, *, search: bool = False) -> SymbolicProblem:
             for h in scene.heaters:
                 problem.set_initial_value(relevant["on"](places[h]), True)
 
-    # Goal: exact containment, consumed spills, required flags.
+    # Goal: exact containment, consumed spills, placed portable locations, required flags.
     for o in scene.objects:
         loc = scene.goal.location_of(o)
         problem.add_goal(consumed(items[o]) if loc is None else inside(items[o], places[loc]))
+    for p, at in scene.goal.placed.items():
+        problem.add_goal(placed(places[p], places[at]))
     for (fname, name), value in scene.goal.flags.items():
         fact = flag[fname](entity(name))
         problem.add_goal(fact if value else ups.Not(fact))

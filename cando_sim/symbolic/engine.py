@@ -89,6 +89,7 @@ def _key(scene: Scene) -> str:
         "consumed": sorted(scene.initial.consumed),
         "goal": {k: list(v) for k, v in scene.goal.contents.items()},
         "goal_flags": sorted([f, n, v] for (f, n), v in scene.goal.flags.items()),
+        "placed": [sorted(scene.initial.placed.items()), sorted(scene.goal.placed.items())],
         "kinds": [sorted(scene.portable), sorted(scene.spills), sorted(scene.tools), sorted(scene.heaters)],
     }
     text = json.dumps([_CACHE_VERSION, SEARCH, SEARCH_CONDITIONAL, _code_version(), content], sort_keys=True)

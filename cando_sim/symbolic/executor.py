@@ -9,7 +9,8 @@ In short:
   * the robot starts at no location and has one gripper;
   * ``go(l)`` moves it to location ``l`` (not to a location it is carrying);
   * ``pick(o)`` needs a free hand and ``o`` at the robot's location; a portable
-    location (plate) is picked where it stands or by going to it, with its contents;
+    location (plate) is picked where it stands or by going to it, with its contents
+    (a nested place such as a tray on the counter starts standing in that location);
   * ``put(o)`` places the held ``o`` at the robot's current location;
   * ``open``/``close``/``on``/``off`` set a flag on something within reach (at the
     robot's location or held); they do not require the opposite state first;
@@ -24,8 +25,9 @@ In short:
   * ``done()`` ends the plan; any action after it is invalid.
 
 A plan is valid when every action is applicable and the final state meets the goal:
-every object in its goal location (or consumed when the goal drops it), and every
-required flag at its required value.
+every object in its goal location (or consumed when the goal drops it), every portable
+location the goal places in its goal location, and every required flag at its
+required value.
 """
 
 from __future__ import annotations
@@ -78,7 +80,8 @@ class _World:
         self.where: dict[str, str | None] = {o: loc for loc, objs in scene.initial.contents.items() for o in objs}
         for o in scene.initial.consumed:
             self.where[o] = None
-        self.placed: dict[str, str | None] = {p: None for p in scene.portable}
+        # A portable location stands in a location (placed there), on its own stand (None), or is held.
+        self.placed: dict[str, str | None] = {p: scene.initial.placed.get(p) for p in scene.portable}
         self.consumed: set[str] = set(scene.initial.consumed)
         self.flags: set[tuple[str, str]] = set(scene.initial.flags)
         self.timers: set[str] = set()
@@ -312,7 +315,8 @@ class NativeExecutor:
             except _Inapplicable:
                 break
         contents = {loc: tuple(o for o in self.scene.objects if w.where[o] == loc) for loc in self.scene.locations}
-        return State(contents=contents, flags=frozenset(w.flags), consumed=frozenset(w.consumed))
+        placed = {p: at for p, at in w.placed.items() if at is not None}
+        return State(contents=contents, flags=frozenset(w.flags), consumed=frozenset(w.consumed), placed=placed)
 
     def _unmet(self, w: _World) -> list[str]:
         unmet = []
@@ -324,6 +328,11 @@ class NativeExecutor:
             elif now != goal_loc:
                 where = "held" if w.held == o else ("gone" if o in w.consumed else f"in {now}")
                 unmet.append(f"{o} should be in {goal_loc} but is {where}")
+        for p, goal_loc in self.scene.goal.placed.items():
+            now = w.placed[p]
+            if now != goal_loc:
+                where = "held" if w.held == p else f"in {now}" if now is not None else "on its own stand"
+                unmet.append(f"{p} should be in {goal_loc} but is {where}")
         for (flag, entity), value in self.scene.goal.flags.items():
             known = entity in self._locations or entity in w.where
             target = entity if known else self._instances.get(entity, (entity,))[0]

@@ -34,7 +34,7 @@ def go(ctrl: Controller, loc: str) -> None:
     if loc == ctrl.holding:
         raise PrimitiveError("precondition", f"cannot go to {label_of(loc)}: the robot is carrying it")
     servo, space = ctrl.servo, ctrl.space
-    placement = ctrl.world.places[loc].placement
+    placement = space.placement_now(loc)
     if placement is None:
         raise PrimitiveError("unreachable", f"{loc} has no approach pose")
     servo.move(arm=space.stowed_arm())
