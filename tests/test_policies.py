@@ -335,7 +335,9 @@ def test_guided_states_appear_only_when_guided(strategy, guidance, scenes, task_
         assert "Goal State:\n" + "\n".join(goal) in part
     else:
         assert "Goal State:" not in part
-        assert not any(line in everything for line in goal_only)
+        assert not any(line in part for line in goal_only)
+        # The demonstration is another scene's: it may share an empty location ("sofa[]"), never a goal's contents.
+        assert not any(line in everything for line in goal_only if "[]" not in line)
 
 
 def test_render_prompt_prints_text_and_images(scenes, task_for):
