@@ -1,4 +1,4 @@
-"""Env benchmarks: reset time in milliseconds and env steps per second of ``CanDo-v0``.
+"""Env benchmarks: reset time in milliseconds and env steps per second of ``CanDo-v5`` (``cando_sim.envs.ENV_ID``).
 
 Prints, per scene (a few built-in scenes by default), for the env as ``gymnasium.make``
 builds it (fast rendering, ``--size`` images, the overview only):
@@ -34,7 +34,8 @@ import gymnasium
 import mujoco
 import numpy as np
 
-import cando_sim  # noqa: F401 - registers CanDo-v0
+import cando_sim  # noqa: F401 - registers ENV_ID
+from cando_sim.envs import ENV_ID
 from cando_sim.envs.cando_env import DEFAULT_SIZE
 from cando_sim.physics.catalog import CatalogWarning
 from cando_sim.render import backend
@@ -148,7 +149,7 @@ def main() -> None:
     rows = []
     for scene_id in scene_ids:
         # One env per scene: each scene starts with an empty world cache, so cold resets are cold.
-        env = gymnasium.make("CanDo-v0", scenes=[scene_id], data=args.data, size=size)
+        env = gymnasium.make(ENV_ID, scenes=[scene_id], data=args.data, size=size)
         cold, warm = reset_times(env, scene_id, args.resets)
         astar = astar_steps(env, scene_id)
         rand = random_steps(env, args.random_steps)

@@ -1,4 +1,4 @@
-"""The ``cando`` command line.
+"""The ``cando`` command line: builds the parser of every subcommand and runs the one asked for.
 
 Every command accepts ``--json``. Exit codes: 0 for success or a valid plan, 1 for an
 invalid plan, 2 for a usage or input error.
@@ -14,6 +14,7 @@ from tqdm import tqdm
 
 from cando_sim import __version__
 from cando_sim.catalog import SOURCES
+from cando_sim.cli_help import finish_help
 from cando_sim.cli_planners import add_planner_options, given_options
 from cando_sim.cli_support import (
     EXIT_INVALID,
@@ -34,6 +35,7 @@ __all__ = ["main", "build_parser"]
 
 #: What a command whose reader closed the pipe exits with: as a program killed by SIGPIPE (128 + 13).
 EXIT_BROKEN_PIPE = 141
+_SCENE_HELP = "scene id (cando/12, builtin/spill_cleanup, 12, spill_cleanup) or a scene file"
 
 
 def _scene_summary(s: Scene) -> dict:
@@ -270,20 +272,21 @@ def build_parser() -> argparse.ArgumentParser:
     common.add_argument("--data", metavar="DIR", default=argparse.SUPPRESS,
                         help="the Can-Do release folder (default: $CANDO_DATA, then the fetch cache)")  # fmt: skip
 
-    p = argparse.ArgumentParser(prog="cando", description=__doc__.splitlines()[0], parents=[common])
+    p = argparse.ArgumentParser(prog="cando", parents=[common])
     p.add_argument("--version", action="version", version=f"cando-sim {__version__}")
     sub = p.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     s = sub.add_parser("scenes", parents=[common], help="list scenes")
-    s.add_argument("--source", choices=SOURCES, default="all")
+    s.add_argument("--source", choices=SOURCES, default="all",
+                   help="cando (the release), builtin (scenes/), user ($CANDO_SCENES) or all (default)")  # fmt: skip
     s.set_defaults(func=cmd_scenes)
 
     s = sub.add_parser("show", parents=[common], help="show one scene")
-    s.add_argument("scene", help="scene id (cando/12, builtin/spill_cleanup, 12, spill_cleanup) or a scene file")
+    s.add_argument("scene", help=_SCENE_HELP)
     s.set_defaults(func=cmd_show)
 
     s = sub.add_parser("validate", parents=[common], help="validate a plan symbolically")
-    s.add_argument("scene")
+    s.add_argument("scene", help=_SCENE_HELP)
     s.add_argument("--plan", required=True, metavar="TEXT|@FILE|-",
                    help='plan text, e.g. "go(table), pick(cup), done()"; @FILE reads a file, - stdin')  # fmt: skip
     s.add_argument("--raw", action="store_true",
@@ -292,18 +295,20 @@ def build_parser() -> argparse.ArgumentParser:
                    help="native executor (default), unified-planning, or both")  # fmt: skip
     s.set_defaults(func=cmd_validate)
 
-    s = sub.add_parser("plan", parents=[common], help="plan with the symbolic engine")
-    s.add_argument("scene")
-    s.add_argument("--engine", choices=("astar",), default="astar")
+    s = sub.add_parser("plan", parents=[common], help="plan with the A* engine or a planner")
+    s.add_argument("scene", help=_SCENE_HELP)
+    s.add_argument("--engine", choices=("astar",), default="astar",
+                   help="the symbolic engine without --planner: astar (Fast Downward, optimal; default)")  # fmt: skip
     s.add_argument("--no-cache", action="store_true", help="ignore the engine's plan cache")
     s.add_argument("--planner", metavar="P", help="a planner: astar, reference, direct, cot, rap, neuroground, ..., or "
                    "MODULE:NAME, a planner class or function of your own")  # fmt: skip
     add_planner_options(s)
-    s.add_argument("--seed", type=int)
+    s.add_argument("--seed", type=int, metavar="N", help="seed of planners that take one (random, perturbed)")
     s.set_defaults(func=cmd_plan)
 
     s = sub.add_parser("stats", parents=[common], help="dataset statistics and engine plan lengths")
-    s.add_argument("--source", choices=SOURCES, default="cando")
+    s.add_argument("--source", choices=SOURCES, default="cando",
+                   help="cando (the release; default), builtin, user ($CANDO_SCENES) or all")  # fmt: skip
     s.add_argument("--no-engine", action="store_true", help="skip A* planning (counts only)")
     s.set_defaults(func=cmd_stats)
 
@@ -335,7 +340,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--source", metavar="URL|DIR", help="site root or local folder (default: the public site)")
     s.add_argument("--dest", metavar="DIR", help="where to store it (default: the cache folder)")
     s.set_defaults(func=cmd_data_fetch)
-    return p
+    return finish_help(p)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

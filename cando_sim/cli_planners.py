@@ -28,7 +28,8 @@ def add_planner_options(s: argparse.ArgumentParser, *, models: bool = False) -> 
                    help="ground-truth states given to the planner (the paper's bottleneck study)")  # fmt: skip
     s.add_argument("--images", choices=("original", "rendered", "both", "none"), default="original",
                    help="images sent to the model; none = text only")  # fmt: skip
-    s.add_argument("--temperature", type=float)
+    s.add_argument("--temperature", type=float, metavar="T",
+                   help="sampling temperature sent to the model (default: the planner's, 0 for most)")  # fmt: skip
     s.add_argument("--option", action="append", metavar="KEY=VALUE",
                    help="planner constructor option, e.g. iterations=20 (repeat)")  # fmt: skip
 

@@ -31,6 +31,11 @@ __all__ = [
     "PlanningTask",
     "PlannerOutput",
     "Planner",
+    "FEEDBACK_MODES",
+    "StepFeedback",
+    "ReplanHistory",
+    "ClosedLoopPlanner",
+    "is_closed_loop",
     "make_task",
     "images_for",
     "choose_demonstration",
@@ -162,6 +167,88 @@ class Planner(Protocol):
     name: str
 
     def plan(self, task: PlanningTask, scene: Scene) -> PlannerOutput: ...
+
+
+#: What a closed-loop planner is told after each step: the symbolic verdict, the physical one, or both.
+FEEDBACK_MODES = ("symbolic", "physical", "both")
+
+
+@dataclasses.dataclass(frozen=True)
+class StepFeedback:
+    """One executed step as a closed-loop planner sees it. A field the feedback mode hides is None.
+
+    Attributes:
+        index: 0-based position in the executed trajectory (over every plan given so far).
+        action: the action's text.
+        attempt: which plan it came from: 0 for the first, ``k`` for the ``k``-th replan.
+        symbolic_ok: whether the step was symbolically applicable after the steps that took effect.
+        symbolic_reason: why it was not (the executor's words), or None.
+        physical_ok: whether the step succeeded physically.
+        physical_failure: the physical failure's kind (``precondition``, ``slip``, ``drop``, ...), or None.
+        physical_detail: what physics saw, in words ("" when it went well).
+    """
+
+    index: int
+    action: str
+    attempt: int
+    symbolic_ok: bool | None = None
+    symbolic_reason: str | None = None
+    physical_ok: bool | None = None
+    physical_failure: str | None = None
+    physical_detail: str | None = None
+
+
+@dataclasses.dataclass(frozen=True)
+class ReplanHistory:
+    """What a closed-loop planner is given when it is asked for the rest of the plan.
+
+    Attributes:
+        steps: every step executed so far, in order.
+        trigger: why the planner is asked: ``failed step`` (the last step failed physically) or
+            ``goal not met`` (``done()``, or the plan's end, with the goal unmet physically).
+        kept: the actions that took effect: the executed steps less each failed step and each
+            ``done()`` that ended a plan too early. The rest of the plan continues from them.
+        plans: the plans given so far (text), the first plan first.
+        replan: the number of this replan (1 for the first).
+        max_replans: the replan budget of the run.
+        feedback: which verdicts the steps carry (one of :data:`FEEDBACK_MODES`).
+        unmet_symbolic: the goal facts not met symbolically after ``kept`` (None when hidden).
+        unmet_physical: the goal facts not met physically now (None when hidden).
+        holding: what the robot holds now, as physics sees it ("" for nothing; None when hidden).
+        images: the current rendered views after the last step (PNG paths); empty for text only.
+    """
+
+    steps: tuple[StepFeedback, ...]
+    trigger: str
+    kept: tuple[str, ...]
+    plans: tuple[str, ...]
+    replan: int
+    max_replans: int
+    feedback: str = "both"
+    unmet_symbolic: tuple[str, ...] | None = None
+    unmet_physical: tuple[str, ...] | None = None
+    holding: str | None = None
+    images: tuple[str, ...] = ()
+
+    @property
+    def failed(self) -> StepFeedback | None:
+        """The step that failed and triggered this replan, or None when the goal was unmet at the end."""
+        return self.steps[-1] if self.trigger == "failed step" and self.steps else None
+
+
+@runtime_checkable
+class ClosedLoopPlanner(Planner, Protocol):
+    """A planner that replans from feedback: ``replan`` returns the rest of the plan, from the state now.
+
+    A planner without ``replan`` is open-loop: in a closed-loop run its first plan is its only one.
+    """
+
+    def replan(self, task: PlanningTask, history: ReplanHistory) -> PlannerOutput: ...
+
+
+def is_closed_loop(planner) -> bool:
+    """Whether ``planner`` replans from feedback (has a callable ``replan``)."""
+    return callable(getattr(planner, "replan", None))
 
 
 def _stable_index(key: str, n: int) -> int:

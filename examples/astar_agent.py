@@ -1,4 +1,4 @@
-"""Replays the A* engine's plan through ``CanDo-v0``, one text action per step.
+"""Replays the A* engine's plan through ``CanDo-v5`` (``cando_sim.envs.ENV_ID``), one text action per step.
 
 Usage::
 
@@ -19,8 +19,8 @@ import sys
 
 import gymnasium
 
-import cando_sim  # noqa: F401 - registers CanDo-v0
-from cando_sim.envs import TextActions
+import cando_sim  # noqa: F401 - registers ENV_ID
+from cando_sim.envs import ENV_ID, TextActions
 from cando_sim.symbolic.engine import solve
 
 
@@ -31,7 +31,7 @@ def main(argv=None) -> int:
     parser.add_argument("--seed", type=int, default=0, help="seeds the env (start poses)")
     args = parser.parse_args(argv)
 
-    env = TextActions(gymnasium.make("CanDo-v0", scenes=[args.scene], data=args.data))
+    env = TextActions(gymnasium.make(ENV_ID, scenes=[args.scene], data=args.data))
     obs, info = env.reset(seed=args.seed)
     engine = solve(env.unwrapped.scene)
     if not engine.solved:

@@ -1,4 +1,4 @@
-"""A random agent in ``CanDo-v0``: each step samples one of the actions the mask allows now.
+"""A random agent in ``CanDo-v5`` (``cando_sim.envs.ENV_ID``): each step samples one of the actions the mask allows now.
 
 Usage::
 
@@ -16,7 +16,8 @@ import argparse
 
 import gymnasium
 
-import cando_sim  # noqa: F401 - registers CanDo-v0
+import cando_sim  # noqa: F401 - registers ENV_ID
+from cando_sim.envs import ENV_ID
 
 
 def _physics(info: dict) -> str:
@@ -34,7 +35,7 @@ def main(argv=None) -> None:
     parser.add_argument("--max-steps", type=int, default=40, help="truncate an episode after this many steps")
     args = parser.parse_args(argv)
 
-    env = gymnasium.make("CanDo-v0", scenes=[args.scene], data=args.data, max_episode_steps=args.max_steps)
+    env = gymnasium.make(ENV_ID, scenes=[args.scene], data=args.data, max_episode_steps=args.max_steps)
     env.action_space.seed(args.seed)
     for episode in range(args.episodes):
         obs, info = env.reset(seed=args.seed + episode)

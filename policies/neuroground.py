@@ -12,6 +12,11 @@ model's own plan is the fallback, and ``meta["fallback_reason"]`` says why.
 model's own plan.
 
 In the guided settings a state the model does not write is taken from the task.
+
+In a closed loop (``replan``, inherited from :class:`~policies.strategies._OnePass`), the
+model is given the feedback and writes the state *now* as its initial state; the engine
+plans the rest of the plan from it. The predicted state has no hand: a thing the robot
+still holds must be put down by the model's plan or the engine's first pick fails.
 """
 
 from __future__ import annotations
@@ -34,7 +39,7 @@ from cando_sim.scene import (
 )
 from cando_sim.symbolic import engine
 from policies.model import ModelError
-from policies.prompts import Strategy, build_messages
+from policies.prompts import Strategy
 from policies.strategies import CallLog, _OnePass, plan_output, task_names
 
 __all__ = ["GroundingError", "scene_from_states", "ground_answer", "NeuroGroundPlanner", "NeuroGroundNoEnginePlanner"]
@@ -209,13 +214,10 @@ class NeuroGroundPlanner(_OnePass):
     strategy = Strategy.NEUROGROUND
     use_engine = True
 
-    def plan(self, task: PlanningTask, scene: Scene | None = None) -> PlannerOutput:
-        """Plans from ``task`` alone; ``scene`` (the ground truth) is never read."""
-        del scene  # model strategies must not see the ground truth
+    def _answer(self, task: PlanningTask, messages, meta: dict[str, Any], kind: str) -> PlannerOutput:
         log = CallLog(model=self.model.name)
-        meta: dict[str, Any] = {"strategy": self.name}
         try:
-            raw = self.model.ask(build_messages(task, Strategy.NEUROGROUND), log)
+            raw = self.model.ask(messages, log, kind=kind)
         except ModelError as err:
             return PlannerOutput.failure(f"model error: {err}", engine_used=False,
                                          meta=meta | log.meta() | {"model_error": True})  # fmt: skip

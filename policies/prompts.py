@@ -23,10 +23,11 @@ headed ``### Example`` and ``### Task`` so that tests and readers can tell them 
 
 from __future__ import annotations
 
+import dataclasses
 import enum
 
 from cando_sim.plan import PlanParseError, parse_plan
-from cando_sim.planning import Demonstration, Guidance, PlanningTask
+from cando_sim.planning import Demonstration, Guidance, PlanningTask, ReplanHistory, StepFeedback
 from policies.model import Message
 
 __all__ = [
@@ -40,11 +41,16 @@ __all__ = [
     "system_text",
     "task_block",
     "format_actions",
+    "FEEDBACK_HEADER",
+    "feedback_text",
+    "build_replan_messages",
 ]
 
 #: Headers that separate the demonstration from the task in the user message.
 EXAMPLE_HEADER = "### Example"
 TASK_HEADER = "### Task"
+#: Header of the feedback a replan carries, after the task.
+FEEDBACK_HEADER = "### Feedback"
 
 
 class Strategy(enum.StrEnum):
@@ -255,3 +261,74 @@ def render_messages(messages: list[Message]) -> str:
 def render_prompt(task: PlanningTask, strategy: Strategy | str) -> str:
     """The full prompt of one strategy as text, with its image list (for documentation)."""
     return render_messages(build_messages(task, strategy))
+
+
+# -- closed loop: the feedback a replan carries --------------------------------------------------
+_REPLAN_FORMAT = {
+    Strategy.DIRECT: 'Answer with the rest of the plan only, on one line that starts with "Plan:".',
+    Strategy.COT: (
+        'Think step by step about what went wrong. First write your reasoning after "Reasoning:", then write the '
+        'rest of the plan on one line that starts with "Final plan:".'
+    ),
+    Strategy.NEUROGROUND: (
+        'Answer in three parts, in this order. First, after "Initial State:", write the state of the environment '
+        "now, after the steps that took effect: every location of the task on its own line with the objects in it, "
+        'and the flags that hold. Second, after "Goal State:", write the state that fulfils the request. Third, '
+        'after "Plan:", write the rest of the plan, from the state now to the goal state.'
+    ),
+}
+
+
+def _step_line(step: StepFeedback) -> str:
+    """One executed step, with the verdicts the feedback mode shows."""
+    parts = []
+    if step.symbolic_ok is not None:
+        parts.append("symbolic: ok" if step.symbolic_ok else f"symbolic: FAILED ({step.symbolic_reason})")
+    if step.physical_ok is not None:
+        parts.append("physical: ok" if step.physical_ok else
+                     f"physical: FAILED, {step.physical_failure}: {step.physical_detail}")  # fmt: skip
+    return f"{step.index}. {step.action}" + (f"  [{'; '.join(parts)}]" if parts else "")
+
+
+def feedback_text(history: ReplanHistory) -> str:
+    """The feedback of one replan as text: the steps carried out with their verdicts, where the
+    plan stopped and why, the goal facts not met, and what the robot holds (as the mode shows)."""
+    shown = {"symbolic": "the symbolic check", "physical": "the physics", "both": "the symbolic check and the physics"}
+    lines = [
+        f"{FEEDBACK_HEADER} (replan {history.replan} of at most {history.max_replans})",
+        f"Your plan was carried out step by step; each step shows what {shown[history.feedback]} found.",
+        "Previous plans:",
+        *(f"  plan {k}: {text}" for k, text in enumerate(history.plans)),
+        "Steps carried out (0-based, over every plan):",
+        *(f"  {_step_line(s)}" for s in history.steps),
+    ]
+    failed = history.failed
+    if failed is not None:
+        lines.append(f"Execution stopped at step {failed.index}, {failed.action}: it failed. The rest of that plan "
+                     "was not carried out.")  # fmt: skip
+    else:
+        lines.append("The plan ended, but the request is not fulfilled yet.")
+    if history.unmet_symbolic is not None:
+        lines.append("Goal facts not met (symbolic check): " + ("; ".join(history.unmet_symbolic) or "none"))
+    if history.unmet_physical is not None:
+        lines.append("Goal facts not met (physics): " + ("; ".join(history.unmet_physical) or "none"))
+    if history.holding is not None:
+        lines.append(f"The robot holds: {history.holding or 'nothing'}.")
+    lines.append("Actions that took effect: " + (", ".join(history.kept) or "none"))
+    if history.images:
+        n = len(history.images)
+        lines.append(f"The {n} attached image{'s show' if n > 1 else ' shows'} the environment now, after the last "
+                     "step.")  # fmt: skip
+    lines.append("Write the rest of the plan: the actions to carry out from now on, ending with done(). Do not "
+                 "repeat the actions that took effect.")  # fmt: skip
+    return "\n".join(lines)
+
+
+def build_replan_messages(task: PlanningTask, strategy: Strategy | str, history: ReplanHistory) -> list[Message]:
+    """The messages of one replan: the first prompt's system message (with the replan's answer
+    format), then the example, the task and the feedback, with the current views as images."""
+    strategy = Strategy(strategy)
+    now = dataclasses.replace(task, images=tuple(history.images))
+    text = user_text(now, strategy, closing="\n" + feedback_text(history) + "\nAnswer:")
+    return [Message("system", system_text(task, _REPLAN_FORMAT[strategy])),
+            Message("user", text, images=tuple(history.images))]  # fmt: skip

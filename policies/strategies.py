@@ -1,7 +1,10 @@
 """One-pass prompting strategies: direct planning and chain-of-thought.
 
 Both send :func:`policies.prompts.build_messages` to the model once and read the plan
-with :func:`cando_sim.answers.parse_plan_output`. A failed call (:class:`ModelError`)
+with :func:`cando_sim.answers.parse_plan_output`. Both are closed-loop planners too
+(:class:`cando_sim.planning.ClosedLoopPlanner`): ``replan(task, history)`` sends
+:func:`policies.prompts.build_replan_messages` (the feedback as text, the current views as
+images) and reads the rest of the plan the same way. A failed call (:class:`ModelError`)
 or an answer without a plan becomes :meth:`PlannerOutput.failure` with the reason and
 the raw answer; a planner never raises on what a model returns. A failed call is marked
 ``meta["model_error"]``, so a sweep records it as a run error, not as an invalid plan.
@@ -20,10 +23,10 @@ from collections.abc import Sequence
 from typing import Any
 
 from cando_sim.answers import PlanParse, parse_plan_output
-from cando_sim.planning import PlannerOutput, PlanningTask
+from cando_sim.planning import PlannerOutput, PlanningTask, ReplanHistory
 from cando_sim.scene import Scene
 from policies.model import ChatModel, Completion, Message, ModelError
-from policies.prompts import Strategy, build_messages
+from policies.prompts import Strategy, build_messages, build_replan_messages
 
 __all__ = ["ModelHandle", "CallLog", "plan_output", "task_names", "DirectPlanner", "ChainOfThoughtPlanner"]
 
@@ -206,13 +209,24 @@ class _OnePass:
     def plan(self, task: PlanningTask, scene: Scene | None = None) -> PlannerOutput:
         """Plans from ``task`` alone; ``scene`` (the ground truth) is never read."""
         del scene  # model strategies must not see the ground truth
+        return self._answer(task, build_messages(task, self.strategy), {"strategy": self.name}, "plan")
+
+    def replan(self, task: PlanningTask, history: ReplanHistory) -> PlannerOutput:
+        """The rest of the plan, from the feedback (:func:`policies.prompts.build_replan_messages`)."""
+        meta = {"strategy": self.name, "replan": history.replan}
+        return self._answer(task, build_replan_messages(task, self.strategy, history), meta, "replan")
+
+    def _answer(self, task: PlanningTask, messages, meta: dict[str, Any], kind: str) -> PlannerOutput:
         log = CallLog(model=self.model.name)
-        meta: dict[str, Any] = {"strategy": self.name}
         try:
-            raw = self.model.ask(build_messages(task, self.strategy), log)
+            raw = self.model.ask(messages, log, kind=kind)
         except ModelError as err:
             return PlannerOutput.failure(f"model error: {err}", meta=meta | log.meta() | {"model_error": True})
-        return plan_output(parse_plan_output(raw, names=task_names(task)), raw, meta | log.meta())
+        return self._read(task, raw, meta | log.meta())
+
+    def _read(self, task: PlanningTask, raw: str, meta: dict[str, Any]) -> PlannerOutput:
+        """The planner output of an answer (NeuroGround grounds its states here)."""
+        return plan_output(parse_plan_output(raw, names=task_names(task)), raw, meta)
 
 
 class DirectPlanner(_OnePass):

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Creates .venv and installs cando-sim with its test extras, once (again when pyproject.toml changes).
+# Creates .venv and installs requirements.lock and cando-sim, once (again when pyproject.toml or the lock changes).
 # Sourced by scripts/main.sh and scripts/test.sh.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -24,9 +24,12 @@ if [ ! -x .venv/bin/python ]; then
 fi
 stamp=.venv/.cando-installed
 installed() { .venv/bin/python -c "import importlib.metadata as m; m.version('cando-sim')" 2>/dev/null; }
-if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ] || ! installed; then
+if [ ! -f "$stamp" ] || [ pyproject.toml -nt "$stamp" ] || [ requirements.lock -nt "$stamp" ] || ! installed; then
   .venv/bin/python -m pip install --quiet --upgrade pip
-  .venv/bin/python -m pip install --quiet -e ".[test]"
+  # The locked, tested set (runtime, model SDKs, Ray, tests, docs: scripts/lock.sh makes it), then
+  # cando-sim itself without resolving anything again.
+  .venv/bin/python -m pip install --quiet -r requirements.lock
+  .venv/bin/python -m pip install --quiet --no-deps -e .
   touch "$stamp"
 fi
 export PATH="$PWD/.venv/bin:$PATH"

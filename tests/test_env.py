@@ -1,4 +1,4 @@
-"""``gymnasium.make("CanDo-v0")``: registration, spaces, masks, text actions, determinism, vector envs.
+"""``gymnasium.make(ENV_ID)``: registration, old ids refused, spaces, masks, text actions, determinism, vector envs.
 
 Every step runs a primitive in physics (a fraction of a second to a few seconds), so the
 envs here use small images (64x48) and fast rendering. ``check_env`` runs on every
@@ -14,18 +14,22 @@ import re
 import subprocess
 import sys
 import warnings
+from pathlib import Path
 
 import gymnasium
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env, data_equivalence
 
-import cando_sim  # noqa: F401 - registers CanDo-v0
+import cando_sim  # noqa: F401 - registers ENV_ID
 from cando_sim.builtin import load_builtin
+from cando_sim.envs import ENV_ID, ENV_NAME, ENV_VERSIONS
 from cando_sim.envs.actions import MAX_ACTIONS, ActionSet, ActionSpaceError, TextActionError
+from cando_sim.physics import PHYSICS_VERSION
 from cando_sim.planning import Guidance, make_task
 from cando_sim.scene import Category, Goal, Scene, State
 from cando_sim.symbolic.engine import solve
+from cando_sim.symbolic.version import DOMAIN_VERSION
 
 SIZE = (64, 48)
 BUILTIN_IDS = sorted(s.id for s in load_builtin().scenes)
@@ -37,7 +41,7 @@ SCISSORS = "builtin/hand_me_scissors"  # three locations
 
 def _make(scenes=(STOVE,), **kw) -> gymnasium.Env:
     kw.setdefault("size", SIZE)
-    return gymnasium.make("CanDo-v0", scenes=list(scenes) if not isinstance(scenes, str) else scenes, **kw)
+    return gymnasium.make(ENV_ID, scenes=list(scenes) if not isinstance(scenes, str) else scenes, **kw)
 
 
 @functools.cache
@@ -77,16 +81,33 @@ def _check_env_quietly(scene_id: str, **kw) -> None:
 def test_make_after_import_cando_sim():
     env = _make()
     assert type(env.unwrapped).__name__ == "CanDoEnv"
-    assert env.spec.id == "CanDo-v0" and env.spec.max_episode_steps == 40
+    assert env.spec.id == ENV_ID == "CanDo-v5" and env.spec.max_episode_steps == 40
     assert isinstance(env.action_space, gymnasium.spaces.Discrete) and env.action_space.n == MAX_ACTIONS
     env.close()
+
+
+@pytest.mark.parametrize("old", ["CanDo-v0", "cando_sim:CanDo-v0", "CanDo-v3"])
+def test_an_old_id_fails_naming_the_new_one(old):
+    # Gymnasium's own practice: only the newest version is registered, and an older one is DeprecatedEnv.
+    with pytest.raises(gymnasium.error.DeprecatedEnv, match=rf"v\d for `CanDo` is deprecated\. Please use `{ENV_ID}`"):
+        gymnasium.make(old)
+
+
+def test_the_env_version_moves_with_the_physics_and_the_symbolic_domain():
+    # Bumping PHYSICS_VERSION or DOMAIN_VERSION without a new env version (ENV_VERSIONS, CHANGELOG.md) fails here.
+    newest = max(ENV_VERSIONS)
+    assert ENV_ID == f"{ENV_NAME}-v{newest}"
+    assert ENV_VERSIONS[newest] == (PHYSICS_VERSION, DOMAIN_VERSION)
+    assert [v for v in gymnasium.registry if v.startswith(f"{ENV_NAME}-v")] == [ENV_ID]
+    changelog = (Path(__file__).resolve().parents[1] / "CHANGELOG.md").read_text(encoding="utf-8")
+    assert f"`{ENV_ID}`" in changelog and f"PHYSICS_VERSION {PHYSICS_VERSION}" in changelog
 
 
 def test_make_by_module_path_without_prior_import():
     code = (
         "import sys, gymnasium\n"
         "assert 'cando_sim' not in sys.modules\n"
-        "env = gymnasium.make('cando_sim:CanDo-v0', scenes=['builtin/turn_off_stove'], size=(32, 24))\n"
+        f"env = gymnasium.make('cando_sim:{ENV_ID}', scenes=['builtin/turn_off_stove'], size=(32, 24))\n"
         "obs, info = env.reset(seed=0)\n"
         "print(info['scene'], obs['image'].shape)\n"
     )
@@ -210,7 +231,7 @@ def test_render_returns_the_overview_in_rgb_array_mode():
 
 def test_human_rendering_is_refused_when_the_env_is_made():
     # gymnasium.make would wrap the env in a pygame window that fails only at the first reset.
-    with pytest.raises(ValueError, match=r"render_mode 'human': CanDo-v0 is headless .*render_mode='rgb_array'"):
+    with pytest.raises(ValueError, match=rf"render_mode 'human': {ENV_ID} is headless .*render_mode='rgb_array'"):
         _make(render_mode="human")
 
 
@@ -223,7 +244,7 @@ def test_rgb_array_list_collects_the_frames():
 
 
 def test_width_and_height_set_the_image_size():
-    env = gymnasium.make("CanDo-v0", scenes=[STOVE], width=40, height=30)
+    env = gymnasium.make(ENV_ID, scenes=[STOVE], width=40, height=30)
     assert env.observation_space["image"].shape == (30, 40, 3)
     env.close()
     with pytest.raises(ValueError, match="give one or the other"):
@@ -500,7 +521,7 @@ def test_two_rollouts_with_one_seed_and_one_action_sequence_are_exactly_equal():
 def test_async_vector_env_runs_a_full_episode_in_two_workers_on_two_scenes():
     scenes = (STOVE, SCISSORS)
     fns = [
-        functools.partial(gymnasium.make, "cando_sim:CanDo-v0", scenes=[sid], size=(32, 24), pose_seed=0)
+        functools.partial(gymnasium.make, f"cando_sim:{ENV_ID}", scenes=[sid], size=(32, 24), pose_seed=0)
         for sid in scenes
     ]
     envs = gymnasium.vector.AsyncVectorEnv(fns, context="spawn")

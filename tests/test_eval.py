@@ -141,7 +141,7 @@ def test_store_round_trip_wal_and_one_row_per_key(tmp_path):
             store.add(row)
         assert store.rows() == [row] and len(store) == 1
         assert store.done_keys() == {row.key}
-        assert row.key == ("builtin/green_pear", "", "astar", "none", "original", "annotated", "default", 0)
+        assert row.key == ("builtin/green_pear", "", "astar", "none", "original", "annotated", "stretch3", 0)
     with sqlite3.connect(path) as db:
         assert db.execute("PRAGMA journal_mode").fetchone()[0] == "wal"
         index = [r for r in db.execute("PRAGMA index_list(runs)") if r[2]]  # unique indexes
@@ -448,7 +448,7 @@ def test_rows_record_their_versions_and_a_resume_refuses_other_versions(cando, t
     code, _, err = cando(*args)
     assert code == 0, err
     (row,) = _rows(out).values()
-    assert (row.physics_version, row.domain_version, row.robot) == (PHYSICS_VERSION, DOMAIN_VERSION, "default")
+    assert (row.physics_version, row.domain_version, row.robot) == (PHYSICS_VERSION, DOMAIN_VERSION, "stretch3")
     assert row.cando_version == __import__("cando_sim").__version__ and row.git_commit == sweep_module.git_commit()
     with sqlite3.connect(out) as db:  # as if the store had been written before the last physics change
         stored = json.loads(db.execute("SELECT value FROM meta WHERE key = 'versions'").fetchone()[0])

@@ -11,6 +11,7 @@ from __future__ import annotations
 import csv
 import html.parser
 import json
+import re
 import shutil
 import subprocess
 from pathlib import Path
@@ -24,6 +25,7 @@ from cando_sim.evaluation.config import Configuration
 from cando_sim.evaluation.report import build_report
 from cando_sim.evaluation.store import ResultStore, RunRow
 from cando_sim.evaluation.tables import markdown, write_tables
+from cando_sim.render.video import is_h264
 
 #: The paper's category colours for symbolic bars (charts.CATEGORY_COLOURS), as RGB.
 SYMBOLIC_RGB = {"commonsense": (0xF5, 0x86, 0x7F), "physical": (0xF1, 0xB6, 0x56), "safety": (0x63, 0xAD, 0xEE)}
@@ -223,11 +225,15 @@ def test_html_page_links_resolve_and_show_every_scene(report_dir, sweep):
     images = [link for tag, link in parser.links if tag == "img"]
     assert sum("/original_" in link for link in images) == 3  # cando/4's three release images
     assert sum(link.endswith("overview_rgb.png") for link in images) == 3  # one rendered overview per scene
-    videos = [link for tag, link in parser.links if link.endswith(".mp4")]
+    videos = [link for tag, link in parser.links if tag == "source" and link.endswith(".mp4")]
     assert len(videos) == 2 and all("dog_ibuprofen_refusal" in v for v in videos)
+    assert page.count("<video ") == 2 and page.count('type="video/mp4"') == 2  # played in the page
     capture = cv2.VideoCapture(str(report_dir / videos[0]))
     assert capture.read()[0]
     capture.release()
+    assert all(is_h264(report_dir / v) for v in videos)  # what browsers play
+    posters = re.findall(r'<video [^>]*poster="([^"]+)"', page)  # the first frame, shown before it loads
+    assert len(posters) == 2 and all(_rgb(report_dir / p).std() > 5 for p in posters)
     with ResultStore(sweep, create=False) as store:
         for r in store.rows():
             assert r.plan is None or html.escape(r.plan) in page

@@ -12,6 +12,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import av
 import cv2
 import pytest
 
@@ -95,6 +96,7 @@ def test_text_output_has_both_verdicts_and_a_step_table(cando):
         (("builtin/no_such_scene", "--engine", "astar"), "no_such_scene"),
         ((SCENE, "--plan", ONE_ACTION, "--video", "run.avi"), "run.avi"),
         ((SCENE, "--plan", ONE_ACTION, "--video", "run.mp4", "--video-size", "big"), "big"),
+        ((SCENE, "--plan", ONE_ACTION, "--video", "run.mp4", "--video-size", "481x360"), "481x360"),  # H.264: even
     ],
 )
 def test_input_errors_name_the_bad_token(cando, argv, named):
@@ -144,6 +146,10 @@ def test_video_is_a_readable_mp4_with_a_frame_per_40_ms(cando, gl, tmp_path):
     cap.release()
     assert frames == data["video_frames"] == math.floor(data["sim_time_s"] * VIDEO_FPS + 1e-6) + 1
     assert shape == (360, 480, 3)  # the default size
+    with av.open(str(path)) as container:  # H.264 in 4:2:0, what browsers play from a <video> element
+        stream = container.streams.video[0]
+        assert (stream.codec_context.name, stream.pix_fmt, stream.average_rate) == ("h264", "yuv420p", VIDEO_FPS)
+    assert path.read_bytes()[:4096].find(b"moov") > 0  # +faststart: the index before the frames
     last = cv2.imread(data["last_frame"])
     assert last is not None and last.shape == (360, 480, 3) and last.std() > 0
 

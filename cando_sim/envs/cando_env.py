@@ -1,7 +1,7 @@
-"""``CanDo-v0``: the benchmark as a Gymnasium env, one primitive in physics per step.
+"""``CanDo-v5`` (``cando_sim.envs.ENV_ID``): the benchmark as a Gymnasium env, one primitive in physics a step.
 
-Make it with ``gymnasium.make("CanDo-v0", ...)`` after ``import cando_sim``, or with
-``gymnasium.make("cando_sim:CanDo-v0", ...)`` without the import. The options are the
+Make it with ``gymnasium.make(ENV_ID, ...)`` after ``import cando_sim``, or with
+``gymnasium.make("cando_sim:CanDo-v5", ...)`` without the import. The options are the
 keyword arguments of :class:`CanDoEnv`.
 
 Spaces:
@@ -40,10 +40,12 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 from gymnasium import spaces  # noqa: E402
 
+from cando_sim.envs import ENV_ID  # noqa: E402
 from cando_sim.envs.actions import MAX_ACTIONS, ActionSet  # noqa: E402
 from cando_sim.envs.scene_pool import SceneRef, env_scenes  # noqa: E402
 from cando_sim.physics.catalog import CatalogWarning  # noqa: E402
 from cando_sim.physics.primitives import PrimitiveError  # noqa: E402
+from cando_sim.physics.profiles import ProfileError, load_profile  # noqa: E402
 from cando_sim.physics.runner import Episode  # noqa: E402
 from cando_sim.physics.world import World, build_world  # noqa: E402
 from cando_sim.plan import Action, Plan  # noqa: E402
@@ -116,6 +118,8 @@ class CanDoEnv(gymnasium.Env):
             env's RNG at each reset (so ``reset(seed=...)`` fixes it), an int uses that
             seed for every episode (as ``cando run --seed``), None means no noise.
         fast_render: no shadows or anti-aliasing (about 10x faster on a software GL).
+        robot: the robot profile: ``"stretch3"`` (the default), ``"ideal"``, or the path of a
+            profile file (:mod:`cando_sim.physics.profiles`).
 
     Raises:
         ValueError: naming the bad option, or the scene that does not fit the spaces.
@@ -136,9 +140,10 @@ class CanDoEnv(gymnasium.Env):
         guidance: Guidance | str = Guidance.NONE,
         pose_seed: int | str | None = POSE_FROM_RESET,
         fast_render: bool = True,
+        robot: str | None = None,
     ):
         if render_mode == "human":
-            raise ValueError("render_mode 'human': CanDo-v0 is headless (no window); use render_mode='rgb_array' "
+            raise ValueError(f"render_mode 'human': {ENV_ID} is headless (no window); use render_mode='rgb_array' "
                              "and show the frames env.render() returns, or save them")  # fmt: skip
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode {render_mode!r}: expected None or one of {self.metadata['render_modes']}")
@@ -153,6 +158,10 @@ class CanDoEnv(gymnasium.Env):
             raise ValueError(f"pose_seed {pose_seed!r}: expected {POSE_FROM_RESET!r}, an int or None")
         self.pose_seed = int(pose_seed) if isinstance(pose_seed, int | np.integer) else pose_seed
         self.fast_render = bool(fast_render)
+        try:
+            self.robot = load_profile(robot)
+        except ProfileError as err:
+            raise ValueError(f"robot: {err}") from None
 
         self.scene_set = env_scenes(scenes, data)
         self._grounded = {s.id: ActionSet.of(s) for s in self.scene_set.scenes}  # raises for a scene too large
@@ -337,7 +346,7 @@ class CanDoEnv(gymnasium.Env):
         with warnings.catch_warnings():
             # Names drawn as generic shapes are reported in info["fallbacks"], not warned at every reset.
             warnings.simplefilter("ignore", CatalogWarning)
-            world = build_world(scene, seed=pose)
+            world = build_world(scene, seed=pose, robot=self.robot)
         views = ("overview", *self.views)
         renderer = SceneRenderer(world, RenderSettings(views=views, size=self.size, fast=self.fast_render))
         self._cache[key] = (world, renderer)
@@ -412,6 +421,7 @@ class CanDoEnv(gymnasium.Env):
         info = {
             "scene": self.scene.id,
             "pose_seed": -1 if self._pose is None else self._pose,
+            "robot": self.robot.name,
             "step": self._steps,
             "action": action,
             "actions": self._grounding.texts,
@@ -430,7 +440,7 @@ class CanDoEnv(gymnasium.Env):
 
 
 def make_env(**options) -> gymnasium.Env:
-    """``CanDo-v0``'s entry point: :class:`CanDoEnv` (``"rgb_array_list"`` collects frames, as Gymnasium does).
+    """The env's entry point: :class:`CanDoEnv` (``"rgb_array_list"`` collects frames, as Gymnasium does).
 
     A function rather than the class, because ``gymnasium.make`` reads a class's
     ``metadata`` and, for ``render_mode="human"``, silently swaps in a pygame window wrapper

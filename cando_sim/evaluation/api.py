@@ -18,6 +18,7 @@ import os
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from pathlib import Path
 
+from cando_sim.closed_loop import LoopSettings
 from cando_sim.evaluation.config import Configuration
 from cando_sim.evaluation.jobs import DEFAULT_TIMEOUT_S, SweepConfig
 from cando_sim.evaluation.store import RunRow
@@ -49,8 +50,26 @@ class Evaluation:
 def sweep_config(scenes: Sequence[Scene], *, out: str | Path, data=None, physics: bool = True,
                  timeout_s: float | None = DEFAULT_TIMEOUT_S, guidance: str = "none", images: str = "original",
                  goals: str = "annotated", options: Mapping | None = None, video: bool = False,
-                 backend: str = "local") -> SweepConfig:  # fmt: skip
-    """The :class:`SweepConfig` of a sweep over ``scenes`` into ``out`` (videos go beside it)."""
+                 backend: str = "local", closed_loop: LoopSettings | None = None,
+                 robot: str | None = None) -> SweepConfig:  # fmt: skip
+    """The :class:`SweepConfig` of a sweep over ``scenes`` into ``out`` (videos go beside it).
+
+    ``closed_loop`` runs every plan closed-loop; with ``images="none"`` its replans carry no images.
+    ``robot`` is the robot profile's name or file (default ``stretch3``), checked here.
+
+    Raises:
+        ValueError: for a closed loop without physics, or a robot profile that cannot be read.
+    """
+    from cando_sim.physics.profiles import DEFAULT_ROBOT, ProfileError, load_profile
+
+    try:
+        load_profile(robot)
+    except ProfileError as err:
+        raise ValueError(f"robot: {err}") from None
+    if closed_loop is not None and not physics:
+        raise ValueError("a closed loop runs the plan in physics: it needs physics=True")
+    if closed_loop is not None and images == "none" and closed_loop.images:
+        closed_loop = dataclasses.replace(closed_loop, images=False)
     from cando_sim.catalog import source_of
     from cando_sim.evaluation.sweep import git_commit
     from cando_sim.release.source import find_data_dir
@@ -69,6 +88,8 @@ def sweep_config(scenes: Sequence[Scene], *, out: str | Path, data=None, physics
         video_dir=str(out.with_name(out.stem + ".videos").resolve()) if video and physics else None,
         backend=backend,
         commit=git_commit(),
+        closed_loop=closed_loop,
+        robot=robot or DEFAULT_ROBOT,
     )
 
 
@@ -128,6 +149,8 @@ def evaluate(
     progress: bool = False,
     retry_errors: bool = False,
     allow_mixed: bool = False,
+    closed_loop: LoopSettings | None = None,
+    robot: str | None = None,
 ) -> Evaluation:
     """Evaluates planners over scenes, judged symbolically and (with ``physics``) in MuJoCo, into ``out``.
 
@@ -147,6 +170,10 @@ def evaluate(
         preflight: check each model's key and server before the first run.
         progress: show a progress bar on stderr.
         retry_errors, allow_mixed: as ``cando eval --retry-errors`` / ``--allow-mixed``.
+        closed_loop: run each plan closed-loop within these settings (``cando eval --closed-loop``):
+            the budget, the feedback mode and the step limit (:class:`cando_sim.closed_loop.LoopSettings`).
+        robot: the robot profile (``cando eval --robot``): ``stretch3`` (the default), ``ideal``,
+            or a profile file; results record it and reports split by it.
 
     Returns:
         The rows of the sweep's jobs and what the run did.
@@ -183,7 +210,8 @@ def evaluate(
     selected = select_scenes(selector, data=data).scenes
     run_preflight(built, network=preflight)
     config = sweep_config(selected, out=out, data=data, physics=physics, timeout_s=timeout_s, guidance=guidance,
-                          images=images, goals=goals, options=options)  # fmt: skip
+                          images=images, goals=goals, options=options, closed_loop=closed_loop,
+                          robot=robot)  # fmt: skip
     seed_list = range(seeds) if isinstance(seeds, int) else list(seeds)
     return run_evaluation(out, selected, [(s, m) for s, m, _ in built], seed_list, config,
                           workers=workers or os.cpu_count() or 1, progress=progress, retry_failed=retry_errors,

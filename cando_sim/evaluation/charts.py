@@ -5,7 +5,9 @@
   one bar per variant (the planner and whatever else differs), in shades of the paper's
   category colour; with physics, each symbolic bar has a hatched physical bar beside it;
 * ``success_by_length.png``: validity (solid) and success (dashed) against plan length
-  in the paper's bins, one colour per configuration, over the number of runs in each bin.
+  in the paper's bins, one colour per configuration, over the number of runs in each bin;
+* ``success_by_replans.png`` (closed-loop runs only): physical success against the replan
+  budget, one line per configuration.
 """
 
 from __future__ import annotations
@@ -24,7 +26,7 @@ from cando_sim.evaluation.config import varying_fields  # noqa: E402
 from cando_sim.evaluation.report import ALL, MEAN, Report, Validity  # noqa: E402
 from cando_sim.stats import LENGTH_BINS  # noqa: E402
 
-__all__ = ["CATEGORY_COLOURS", "CATEGORY_SHADES", "write_charts", "validity_chart", "length_chart"]
+__all__ = ["CATEGORY_COLOURS", "CATEGORY_SHADES", "write_charts", "validity_chart", "length_chart", "replan_chart"]
 
 #: The paper's colours per category: (symbolic bar, physical bar).
 CATEGORY_COLOURS = {
@@ -155,11 +157,45 @@ def length_chart(report: Report, path: Path) -> Path:
     return path
 
 
+def replan_chart(report: Report, path: Path) -> Path:
+    """Closed loop: physical success against the replan budget, one line per configuration."""
+    from cando_sim.evaluation.loop_report import loop_summaries
+
+    by_config = {label: [r for r in report.rows if report.label_of(r) == label] for label in report.configs}
+    summaries = loop_summaries(by_config)
+    fig, ax = plt.subplots(figsize=(7.5, 4.2))
+    _frame(ax)
+    ax.set_ylim(-4, 109)  # markers at 0 % stay whole
+    ax.set_ylabel("Physical success (%)")
+    ax.set_xlabel("Replan budget (0: the first plan, open-loop)")
+    ax.set_title("Closed loop: success against the replan budget")
+    colours = plt.get_cmap("tab10")
+    budget = max([len(s.success_at) - 1 for s in summaries] or [0])
+    for i, s in enumerate(summaries):
+        shift = (i - (len(summaries) - 1) / 2) * LINE_SHIFT  # equal values stay visible
+        ys = [np.nan if v is None else v for v in s.success_at]
+        ax.plot(np.arange(len(ys)) + shift, ys, "-o", color=colours(i % 10), label=f"{s.config} ({s.runs} runs)")
+    ax.set_xticks(range(budget + 1))
+    if summaries:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False, fontsize=8)
+    else:
+        ax.text(0.5, 0.5, "no closed-loop runs", ha="center", va="center", transform=ax.transAxes)
+    fig.tight_layout()
+    fig.savefig(path, dpi=DPI, bbox_inches="tight")
+    plt.close(fig)
+    return path
+
+
 def write_charts(report: Report, out_dir) -> list[str]:
-    """Writes both charts into ``out_dir``; returns their paths."""
+    """Writes the charts into ``out_dir`` (the replan chart only for closed-loop runs); returns their paths."""
+    from cando_sim.evaluation.loop_report import has_loops
+
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    return [
+    paths = [
         str(validity_chart(report, out / "validity_by_category.png")),
         str(length_chart(report, out / "success_by_length.png")),
     ]
+    if has_loops(report.rows):
+        paths.append(str(replan_chart(report, out / "success_by_replans.png")))
+    return paths

@@ -58,6 +58,10 @@ def add_eval_parser(subparsers, parents: Sequence[argparse.ArgumentParser] = ())
                    help="seeds 0..N-1 per scene and planner (default 1; --plans: to the file's highest)")  # fmt: skip
     s.add_argument("--physics", action=argparse.BooleanOptionalAction, default=True,
                    help="run each plan in physics too (default); --no-physics: the symbolic verdict only")  # fmt: skip
+    s.add_argument("--robot", metavar="NAME|FILE", default=None,
+                   help="robot profile the physics runs with: stretch3 (the default, Hello Robot Stretch 3), "
+                        "ideal (an upper bound), or a profile file (.yaml); results record it and reports split by "
+                        "it")  # fmt: skip
     s.add_argument("--workers", type=int, metavar="N", help="worker processes, or local Ray CPUs (default: all CPUs)")
     s.add_argument("--backend", choices=("local", "ray"), default="local", help="local process pool (default) or Ray")
     s.add_argument("--address", metavar="ADDR", help="Ray cluster address (default: start a local Ray instance)")
@@ -65,11 +69,50 @@ def add_eval_parser(subparsers, parents: Sequence[argparse.ArgumentParser] = ())
     s.add_argument("--timeout", type=float, default=300.0, metavar="S",
                    help="wall-clock limit of one run, seconds; 0 for none (default 300)")  # fmt: skip
     s.add_argument("--retry-errors", action="store_true", help="run again the rows recorded as errors or timeouts")
-    s.add_argument("--video", action="store_true", help="record an MP4 of every physics run (beside --out)")
+    s.add_argument("--video", action="store_true",
+                   help="record an H.264 MP4 of each physics run in RESULTS.videos/ (the report plays it)")  # fmt: skip
+    add_closed_loop_options(s)
     add_planner_options(s, models=True)
     add_sweep_checks(s)
     s.set_defaults(func=cmd_eval)
     return s
+
+
+def add_closed_loop_options(s: argparse.ArgumentParser) -> None:
+    """``--closed-loop`` and its settings (see :mod:`cando_sim.closed_loop`)."""
+    from cando_sim.closed_loop import DEFAULT_MAX_REPLANS, DEFAULT_MAX_STEPS
+    from cando_sim.planning import FEEDBACK_MODES
+
+    s.add_argument("--closed-loop", action="store_true",
+                   help="run each plan step by step in physics; on a failed step, or done() with the goal unmet, "
+                   "the planner replans from feedback (planners without replan run open-loop)")  # fmt: skip
+    s.add_argument("--max-replans", type=int, default=DEFAULT_MAX_REPLANS, metavar="N",
+                   help=f"with --closed-loop: the replan budget per run (default {DEFAULT_MAX_REPLANS})")  # fmt: skip
+    s.add_argument("--feedback", choices=FEEDBACK_MODES, default="both",
+                   help="with --closed-loop: the verdicts the planner is told at each step (default both)")  # fmt: skip
+    s.add_argument("--max-steps", type=int, default=DEFAULT_MAX_STEPS, metavar="N",
+                   help=f"with --closed-loop: physics steps per run over all its plans (default "
+                   f"{DEFAULT_MAX_STEPS})")  # fmt: skip
+
+
+def _loop_settings(args):
+    """The closed loop's settings from ``--closed-loop`` and its options, or None."""
+    from cando_sim.closed_loop import DEFAULT_MAX_REPLANS, DEFAULT_MAX_STEPS, LoopSettings
+
+    if not args.closed_loop:
+        defaults = {"max_replans": DEFAULT_MAX_REPLANS, "feedback": "both", "max_steps": DEFAULT_MAX_STEPS}
+        changed = [f"--{n.replace('_', '-')}" for n, d in defaults.items() if getattr(args, n) != d]
+        if changed:
+            raise CliError(f"{', '.join(changed)} needs --closed-loop")
+        return None
+    if not args.physics:
+        raise CliError("--closed-loop needs --physics: the plan runs in physics step by step")
+    if args.max_replans < 0:
+        raise CliError(f"--max-replans {args.max_replans}: expected 0 or more")
+    if args.max_steps < 1:
+        raise CliError(f"--max-steps {args.max_steps}: expected at least 1")
+    return LoopSettings(max_replans=args.max_replans, feedback=args.feedback, max_steps=args.max_steps,
+                        images=args.images != "none")  # fmt: skip
 
 
 def add_report_parser(subparsers, parents: Sequence[argparse.ArgumentParser] = ()) -> argparse.ArgumentParser:
@@ -78,7 +121,8 @@ def add_report_parser(subparsers, parents: Sequence[argparse.ArgumentParser] = (
                               "stores", description="Merge one or more results stores into one report, keyed by "
                               "configuration (model, planner, guidance, images, goals, robot). The stores are "
                               "only read.")  # fmt: skip
-    s.add_argument("stores", nargs="+", metavar="RESULTS.sqlite")
+    s.add_argument("stores", nargs="+", metavar="RESULTS.sqlite",
+                   help="results stores written by cando eval; a run an earlier store has is dropped")  # fmt: skip
     s.add_argument("--out", required=True, metavar="DIR", help="the report folder (created)")
     s.add_argument("--no-render", action="store_true", help="skip rendering each scene's overview")
     add_price(s)
@@ -132,6 +176,8 @@ def cmd_eval(args) -> int:
         raise CliError("--address needs --backend ray")
     if args.video and not args.physics:
         raise CliError("--video needs --physics")
+    loop = _loop_settings(args)
+    robot = _robot_name(args.robot)
     built = build_planners(planners, models, options)
     if args.backend == "ray":
         try:
@@ -151,7 +197,7 @@ def cmd_eval(args) -> int:
     config = sweep_config(selection.scenes, out=out, data=args.data, physics=args.physics,
                           timeout_s=args.timeout if args.timeout > 0 else None, guidance=args.guidance,
                           images=args.images, goals=args.goals, options=options, video=args.video,
-                          backend=args.backend)  # fmt: skip
+                          backend=args.backend, closed_loop=loop, robot=robot)  # fmt: skip
     workers = args.workers or os.cpu_count() or 1
     try:
         result = run_evaluation(out, selection.scenes, [(name, model) for name, model, _ in built], range(seeds),
@@ -166,7 +212,7 @@ def cmd_eval(args) -> int:
     for note in result.notes:
         print(f"note: --allow-mixed: {note}", file=sys.stderr)
     summary = result.summary
-    table = _config_summary(result.rows, result.configurations)
+    table = _config_summary(result.rows, result.configurations, loop)
     data = summary.to_dict() | {"out": str(out), "scenes": len(selection.scenes), "configurations": table}
     text = (
         f"{summary.jobs} runs ({len(selection.scenes)} scenes x {len(result.configurations)} configurations x "
@@ -185,30 +231,57 @@ def cmd_eval(args) -> int:
     return EXIT_OK
 
 
-def _config_summary(rows, configs) -> list[dict]:
-    """Per configuration: runs, symbolic and physical % (JSON numbers; None where there are none), errors."""
+def _robot_name(robot: str | None) -> str:
+    """The ``--robot`` profile, checked before the first run: its shipped name, or the file as given."""
+    from cando_sim.physics.profiles import DEFAULT_ROBOT, ProfileError, load_profile
+
+    try:
+        load_profile(robot)
+    except ProfileError as err:
+        raise CliError(f"--robot: {err}") from None
+    return robot or DEFAULT_ROBOT
+
+
+def _config_summary(rows, configs, loop=None) -> list[dict]:
+    """Per configuration: runs, symbolic and physical % (JSON numbers; None where there are none), errors;
+    the robot-limit failures and the physical % with them set aside; closed-loop, ``success_at_replans``:
+    physical success % within 0, 1, ... replans."""
+    from cando_sim.evaluation.loop_report import success_at_replans
     from cando_sim.evaluation.report import _pct
+    from cando_sim.physics.profiles import ROBOT_LIMIT_FAILURES
 
     out = []
     for c in configs:
         rs = [r for r in rows if r.configuration == c]
         physics = any(r.physics for r in rs)
+        limited = sum(r.physical_failure in ROBOT_LIMIT_FAILURES for r in rs)
+        successes = sum(bool(r.physical_success) for r in rs)
         out.append(c.to_dict() | {
             "label": c.label(),
             "runs": len(rs),
             "symbolic_pct": _pct(sum(bool(r.symbolic_valid) for r in rs), len(rs)),
-            "physical_pct": _pct(sum(bool(r.physical_success) for r in rs), len(rs)) if physics else None,
+            "physical_pct": _pct(successes, len(rs)) if physics else None,
+            "robot_limited": limited if physics else None,
+            "physical_pct_robot_aside": _pct(successes, len(rs) - limited) if physics else None,
             "errors": sum(r.status == "error" for r in rs),
             "timeouts": sum(r.status == "timeout" for r in rs),
-        })  # fmt: skip
+        } | ({"success_at_replans": success_at_replans(rs, loop.max_replans)} if loop is not None else {}))  # fmt: skip
     return out
 
 
 def _summary_table(summary: list[dict]) -> str:
     show = lambda x: "-" if x is None else f"{x:.1f}" if isinstance(x, float) else str(x)  # noqa: E731
-    return format_table([(c["label"], c["runs"], show(c["symbolic_pct"]), show(c["physical_pct"]), c["errors"],
-                          c["timeouts"]) for c in summary],
-                        ("configuration", "runs", "symbolic %", "physical %", "errors", "timeouts"))  # fmt: skip
+    if summary and "success_at_replans" in summary[0]:
+        n = len(summary[0]["success_at_replans"])
+        return format_table([(c["label"], c["runs"], *(show(x) for x in c["success_at_replans"]), c["errors"],
+                              c["timeouts"]) for c in summary],
+                            ("configuration", "runs", *(f"physical % at {k} replans" for k in range(n)), "errors",
+                             "timeouts"))  # fmt: skip
+    return format_table([(c["label"], c["robot"], c["runs"], show(c["symbolic_pct"]), show(c["physical_pct"]),
+                          show(c["robot_limited"]), show(c["physical_pct_robot_aside"]), c["errors"], c["timeouts"])
+                         for c in summary],
+                        ("configuration", "robot", "runs", "symbolic %", "physical %", "robot limits",
+                         "physical % (robot limits aside)", "errors", "timeouts"))  # fmt: skip
 
 
 def cmd_report(args) -> int:

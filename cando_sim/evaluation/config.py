@@ -16,10 +16,12 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Iterable
 
+from cando_sim.physics.profiles import DEFAULT_ROBOT
+
 __all__ = ["ROBOT_PROFILE", "GOAL_SOURCES", "FIELDS", "Configuration", "run_versions", "varying_fields"]
 
-#: The robot every run uses. There is one today; a later profile plugs in here and becomes a new configuration.
-ROBOT_PROFILE = "default"
+#: The robot profile a run uses unless told (``--robot``): a real robot's limits (:mod:`cando_sim.physics.profiles`).
+ROBOT_PROFILE = DEFAULT_ROBOT
 #: ``annotated``: the release's goals with our overlay (the default); ``release``: the release's own end states.
 GOAL_SOURCES = ("annotated", "release")
 #: The fields of a configuration, in the order tables show them.
@@ -86,5 +88,4 @@ def run_versions(commit: str | None) -> dict:
         "commit": commit,
         "physics_version": PHYSICS_VERSION,
         "domain_version": DOMAIN_VERSION,
-        "robot": ROBOT_PROFILE,
     }

@@ -4,7 +4,7 @@ The page holds the charts, the tables of the Markdown report (every one keyed by
 configuration), an index of scenes with each configuration's verdicts, and one section per
 scene: the instruction, the release's original images and our rendered overview, the
 reference plan, and for each run the plan, both verdicts, the failure with the divergence
-step and the failure kind, and a link to the video when there is one. It needs no server
+step and the failure kind, and the run's video in a ``<video controls>`` element when there is one. It needs no server
 and no script: open it in a browser.
 """
 
@@ -34,6 +34,8 @@ __all__ = ["write_page", "EAGER_SCENES"]
 
 #: Scene sections whose images load at once; later ones load as they scroll into view.
 EAGER_SCENES = 8
+#: Width of a run's video in the runs table, CSS pixels (the 480x360 recording at half size).
+VIDEO_WIDTH = 240
 
 _CSS = """
 body { font: 14px/1.45 system-ui, -apple-system, "Segoe UI", Roboto, "DejaVu Sans", sans-serif; color: #1f2328;
@@ -55,6 +57,7 @@ td.num { text-align: right; font-variant-numeric: tabular-nums; }
 .images figcaption { font-size: 11px; color: #656d76; }
 code, .plan { font-family: ui-monospace, "DejaVu Sans Mono", monospace; font-size: 12px; }
 .plan { white-space: pre-wrap; word-break: break-word; max-width: 520px; }
+video.run { display: block; background: #000; border: 1px solid #d0d7de; }
 details pre { white-space: pre-wrap; max-height: 240px; overflow: auto; background: #f6f8fa; padding: 6px; }
 """
 
@@ -200,6 +203,15 @@ def _images(sid: str, media: Media, eager: bool) -> str:
     return '<div class="images">' + "".join(figs) + "</div>"
 
 
+def _video(path: str, poster: str | None) -> str:
+    """A run's H.264 video, played in the page. Its first frame is the poster, so the page shows it
+    at once without loading every video of a long report (``preload="metadata"``)."""
+    shown = f' poster="{_e(poster)}"' if poster else ""
+    return (f'<video class="run" controls muted playsinline preload="metadata" width="{VIDEO_WIDTH}"{shown}>'
+            f'<source src="{_e(path)}" type="video/mp4">your browser cannot play MP4 (H.264)</video>'
+            f'<div class="muted">open: <a href="{_e(path)}">{_e(Path(path).name)}</a></div>')  # fmt: skip
+
+
 def _run_cells(r: RunRow, report: Report, media: Media) -> list[str]:
     plan = f'<div class="plan">{_e(r.plan)}</div>' if r.plan is not None else '<span class="muted">no plan</span>'
     if r.raw_output:
@@ -220,7 +232,7 @@ def _run_cells(r: RunRow, report: Report, media: Media) -> list[str]:
         if r.traceback:
             phys += f"<details><summary>traceback</summary><pre>{_e(r.traceback)}</pre></details>"
     video = media.videos.get(r.key)
-    link = f'<a href="{_e(video)}">video</a>' if video else '<span class="muted">-</span>'
+    link = _video(video, media.posters.get(r.key)) if video else '<span class="muted">-</span>'
     wall = f"{r.wall_s:.1f}" if r.wall_s is not None else "-"
     if r.failure_kind:
         sym += f"<br><span class='warn'>{_e(r.failure_kind)}</span>"

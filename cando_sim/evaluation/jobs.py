@@ -34,6 +34,7 @@ import warnings
 from contextlib import contextmanager
 from pathlib import Path
 
+from cando_sim.closed_loop import LoopSettings
 from cando_sim.evaluation.config import ROBOT_PROFILE, Configuration, run_versions
 from cando_sim.evaluation.store import RunRow, utc_now
 from cando_sim.scene import Scene
@@ -94,6 +95,8 @@ class SweepConfig:
         video_dir: record an MP4 of each physics run into this folder; None for none.
         backend: ``local`` or ``ray``, recorded in each row.
         commit: the code's git commit, recorded with the versions.
+        closed_loop: run each plan closed-loop (:mod:`cando_sim.closed_loop`): the planner
+            replans from feedback within these settings; None for open-loop (needs physics).
     """
 
     physics: bool = True
@@ -108,13 +111,23 @@ class SweepConfig:
     video_dir: str | None = None
     backend: str = "local"
     commit: str | None = None
+    closed_loop: LoopSettings | None = None
 
     def settings(self) -> dict:
-        """The settings that change results and are not part of a configuration: a store accepts one set only."""
-        return {
-            "physics": self.physics,
-            "planner_options": {k: v for k, v in self.planner_options},
-        }
+        """The settings that change results and are not part of a configuration: a store accepts one set only.
+
+        An open-loop sweep's settings are what they were before closed loops existed, so its old stores resume.
+        """
+        out = {"physics": self.physics, "planner_options": {k: v for k, v in self.planner_options}}
+        if self.closed_loop is not None:
+            out["closed_loop"] = self.closed_loop.to_dict()
+        return out
+
+    @property
+    def renders(self) -> bool:
+        """Whether jobs render (videos, or the current views of closed-loop replans): OpenGL is chosen first."""
+        return self.physics and (self.video_dir is not None or (self.closed_loop is not None and
+                                                                self.closed_loop.images))  # fmt: skip
 
     def configuration(self, job: Job) -> Configuration:
         """The configuration of one of the sweep's jobs."""
@@ -251,19 +264,28 @@ def evaluate(job: Job, config: SweepConfig) -> RunRow:
     stage = "loading the scene"
     try:
         # Once per process and outside the time limit: imports, the scenes, the planner.
-        init_worker(config.video_dir is not None and config.physics, config.physics)
+        init_worker(config.renders, config.physics)
         scene = _scene(job.scene, config)
         fields.update(category=scene.category.value, aspect=scene.aspect)
         stage = "building the planner"
         planner = _planner(job.planner, job.seed, config.planner_options, job.model)
         with _deadline(config.timeout_s):
             stage = "planning"
-            plan = _plan(planner, scene, config, fields)
-            stage = "validating"
-            plan = _symbolic(scene, plan, fields)
-            if config.physics:
-                stage = "running physics"
-                _physics(job, scene, plan, config, fields)
+            output, task = _plan(planner, scene, config, fields)
+            if config.closed_loop is not None and config.physics and output.plan is not None:
+                stage = "running the closed loop"
+                _closed_loop(job, scene, planner, task, output, config, fields)
+            else:
+                stage = "validating"
+                plan = _symbolic(scene, output.plan, fields)
+                if config.physics:
+                    stage = "running physics"
+                    _physics(job, scene, plan, config, fields)
+                if config.closed_loop is not None:  # no first plan: nothing to replan from
+                    loop = config.closed_loop
+                    fields["closed_loop"] = json.dumps({"settings": loop.to_dict(), "replans": 0, "stop": "no plan",
+                                                        "error": None, "plan": None, "attempts": [],
+                                                        "success_at": [False] * (loop.max_replans + 1)})  # fmt: skip
         status = "ok"
     except JobTimeout:
         status = "timeout"
@@ -280,7 +302,7 @@ def evaluate(job: Job, config: SweepConfig) -> RunRow:
 
 def _plan(planner, scene: Scene, config: SweepConfig, fields: dict):
     """Runs the planner on the task :func:`cando_sim.planners.task_for` builds, as ``cando plan
-    --planner`` does; records its output in ``fields`` and returns the plan (None for none)."""
+    --planner`` does; records its output in ``fields`` and returns it with the task."""
     from cando_sim.catalog import demonstration_sources
     from cando_sim.planners import task_for
 
@@ -304,7 +326,7 @@ def _plan(planner, scene: Scene, config: SweepConfig, fields: dict):
     )
     if output.meta.get("model_error"):  # the model never answered: a run error, not an invalid plan
         raise ModelCallError(output.error)
-    return output.plan
+    return output, task
 
 
 def _symbolic(scene: Scene, plan, fields: dict):
@@ -333,7 +355,7 @@ def _physics(job: Job, scene: Scene, plan, config: SweepConfig, fields: dict) ->
         fields["goal_progress_physical"] = physical_progress(scene, None, None)
         return
     t0 = time.perf_counter()
-    world = build_world(scene, seed=job.seed)
+    world = build_world(scene, seed=job.seed, robot=config.configuration(job).robot)
     recorder = None
     if config.video_dir is not None:
         from cando_sim.render.video import VideoRecorder
@@ -359,3 +381,55 @@ def _physics(job: Job, scene: Scene, plan, config: SweepConfig, fields: dict) ->
         sim_time_s=round(p.sim_time_s, 3),
         physics_wall_s=round(time.perf_counter() - t0, 3),
     )
+
+
+def _closed_loop(job: Job, scene: Scene, planner, task, output, config: SweepConfig, fields: dict) -> None:
+    """Runs the first plan closed-loop (:func:`cando_sim.closed_loop.run_closed_loop`) and records the final
+    verdicts, the executed trajectory, the calls and tokens of every plan, and the loop's record.
+
+    Raises:
+        ModelCallError: when a replan's model call failed for good; the row keeps what the loop reached.
+    """
+    from cando_sim.closed_loop import run_closed_loop
+    from cando_sim.evaluation.diagnostics import diagnose, model_cost, physical_progress
+    from cando_sim.physics.world import build_world
+
+    t0 = time.perf_counter()
+    world = build_world(scene, seed=job.seed, robot=config.configuration(job).robot)
+    recorder = None
+    if config.video_dir is not None:
+        from cando_sim.render.video import VideoRecorder
+
+        path = Path(config.video_dir) / video_name(job, config)
+        recorder = VideoRecorder(world, path)
+        fields["video"] = str(path)
+    try:
+        loop = run_closed_loop(scene, planner, task, output, seed=job.seed, settings=config.closed_loop, world=world,
+                               observer=recorder)  # fmt: skip
+    finally:
+        if recorder is not None:
+            recorder.close()
+    record = loop.to_dict()
+    fields["closed_loop"] = json.dumps(record, default=str, sort_keys=True)
+    costs = [model_cost(a.meta) for a in loop.attempts]
+    for key in ("model_calls", "cached_calls", "tokens_in", "tokens_out"):
+        values = [c[key] for c in costs if c[key] is not None]
+        fields[key] = sum(values) if values else None
+    fields["raw_output"] = "\n\n".join(f"[plan {a.attempt}]\n{a.raw_output}" for a in loop.attempts
+                                        if a.raw_output is not None) or None  # fmt: skip
+    result = loop.result
+    plan = loop.plan
+    sym, p = result.symbolic, result.physical
+    divergence = next((s for s in loop.steps if not s.agrees), None)
+    fields.update(
+        plan=str(plan), plan_length=len(plan), symbolic_valid=sym.valid, symbolic_failed_step=sym.failed_step,
+        symbolic_reason=sym.reason, physical_success=p.success, physical_failure=p.failure, physical_detail=p.detail,
+        divergence_step=divergence.index if divergence is not None else None,
+        divergence_action=divergence.action if divergence is not None else None,
+        steps=json.dumps([dataclasses.asdict(s) for s in loop.steps]), sim_time_s=round(p.sim_time_s, 3),
+        physics_wall_s=round(time.perf_counter() - t0, 3),
+    )  # fmt: skip
+    fields.update(diagnose(scene, plan, sym, answered=fields.get("raw_output") is not None, reason=None))
+    fields["goal_progress_physical"] = physical_progress(scene, plan, p.final_contents)
+    if loop.stop in ("model error", "planner error"):
+        raise ModelCallError(f"{loop.error} (replan {loop.replans} of the closed loop)")

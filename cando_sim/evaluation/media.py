@@ -2,7 +2,9 @@
 
 For each scene: the release's original images (copied), and our rendered overview
 (rendered here, fast mode, cached in the report folder by the renderer's content key). For
-each run with a video: the MP4 (copied). Anything that cannot be had (no OpenGL backend,
+each run with a video: the MP4, copied as H.264 (an older ``mp4v`` recording is re-encoded, so
+every video plays in a browser's ``<video>`` element), and its first frame as the element's
+poster. Anything that cannot be had (no OpenGL backend,
 no release folder, a missing file) becomes a note, never an error.
 """
 
@@ -46,6 +48,8 @@ class Media:
     scenes: dict[str, SceneMedia]
     videos: dict[tuple, str]
     notes: tuple[str, ...] = ()
+    #: Each video's first frame as PNG (the ``<video>`` poster), by run key, relative to the report folder.
+    posters: dict[tuple, str] = dataclasses.field(default_factory=dict)
 
 
 def _copy(src: Path, dst: Path) -> None:
@@ -53,6 +57,17 @@ def _copy(src: Path, dst: Path) -> None:
         return
     dst.parent.mkdir(parents=True, exist_ok=True)
     shutil.copy2(src, dst)
+
+
+def _copy_video(src: Path, dst: Path, poster: Path) -> None:
+    """Copies a run's video into the report as H.264 (re-encoding older ``mp4v`` recordings so they
+    play) and saves its first frame as ``poster``, which the page shows before the video loads."""
+    if dst.is_file() and poster.is_file() and dst.stat().st_mtime >= src.stat().st_mtime:
+        return
+    from cando_sim.render.video import copy_as_h264, save_first_frame
+
+    copy_as_h264(src, dst)
+    save_first_frame(dst, poster)
 
 
 def collect(report: Report, out: Path, *, render: bool = True, data=None, user: Sequence[str] = (),
@@ -86,14 +101,20 @@ def collect(report: Report, out: Path, *, render: bool = True, data=None, user: 
     if missing:
         notes.append(f"{missing} original images were not found (the release folder moved?)")
     rendered = _render(scene_ids, media, out, data, user, notes, progress) if render else {}
-    videos = {}
+    videos, posters = {}, {}
     for r in report.rows:
         if r.video and Path(r.video).is_file():
-            dst = media / "videos" / Path(r.video).name
-            _copy(Path(r.video), dst)
+            dst = media / "videos" / (Path(r.video).stem + ".mp4")
+            poster = dst.with_suffix(".first.png")
+            try:
+                _copy_video(Path(r.video), dst, poster)
+            except Exception as err:  # a damaged file: a note, and the run shows no video
+                notes.append(f"{r.video}: cannot be copied as H.264: {type(err).__name__}: {err}")
+                continue
             videos[r.key] = dst.relative_to(out).as_posix()
+            posters[r.key] = poster.relative_to(out).as_posix()
     scenes = {sid: SceneMedia(originals.get(sid, ()), rendered.get(sid)) for sid in scene_ids}
-    return Media(scenes, videos, tuple(notes))
+    return Media(scenes, videos, tuple(notes), posters)
 
 
 def _render(scene_ids, media: Path, out: Path, data, user, notes: list[str], progress: bool) -> dict[str, str]:

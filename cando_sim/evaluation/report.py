@@ -691,6 +691,44 @@ class Section:
     rows: tuple[tuple, ...]
 
 
+def closed_loop_sections(report: Report) -> list[Section]:
+    """The closed-loop tables of the report's closed-loop runs (:mod:`.loop_report`); none without them."""
+    from cando_sim.evaluation.loop_report import loop_sections, loop_summaries
+
+    by_config = {label: [r for r in report.rows if report.label_of(r) == label] for label in report.configs}
+    return loop_sections(loop_summaries(by_config))
+
+
+def robot_limit_sections(report: Report) -> list[Section]:
+    """Physical success with the robot's own limits set aside, per configuration (none without physics).
+
+    A ``too_heavy``, ``too_wide`` or ``out_of_reach`` failure is the robot profile's, not the
+    plan's (:data:`cando_sim.physics.profiles.ROBOT_LIMIT_FAILURES`): the table counts them
+    apart, and gives the physical success of the runs that no robot limit stopped.
+    """
+    from cando_sim.physics.profiles import ROBOT_LIMIT_FAILURES
+
+    rows = []
+    for label in report.configs:
+        rs = [r for r in report.rows if report.label_of(r) == label and r.physics]
+        if not rs:
+            continue
+        ok = sum(bool(r.physical_success) for r in rs)
+        by = {f: sum(r.physical_failure == f for r in rs) for f in ROBOT_LIMIT_FAILURES}
+        limited = sum(by.values())
+        aside = _pct(ok, len(rs) - limited)
+        rows.append((label, report.configurations[label].robot, len(rs), _pct(ok, len(rs)), *by.values(), limited,
+                     aside))  # fmt: skip
+    if not rows:
+        return []
+    note = ("Failures that are the robot profile's limits, not the plan's: too heavy for its payload, too wide for "
+            "its gripper, out of its reach. The last column is the physical success of the runs no robot limit "
+            "stopped, so that a planner is not blamed for the robot.")  # fmt: skip
+    header = ("configuration", "robot", "runs", "physical %", *ROBOT_LIMIT_FAILURES, "robot limits",
+              "physical % (robot limits aside)")  # fmt: skip
+    return [Section("Robot limits", note, header, tuple(rows))]
+
+
 def write_report(store_paths, out_dir, *, render: bool = True, data=None, prices=None,
                  sections: Sequence[Section] = ()) -> ReportFiles:  # fmt: skip
     """Reads one or more stores and writes the whole report into ``out_dir``.
@@ -719,6 +757,8 @@ def write_report(store_paths, out_dir, *, render: bool = True, data=None, prices
     report, stored_data = read_stores(paths, prices=prices)
     if data is None and not os.environ.get(ENV_VAR):
         data = stored_data  # the release the sweep read
+    # Robot-limit failures apart from the plan's; closed-loop runs: success by replans, cost, failures.
+    sections = [*sections, *robot_limit_sections(report), *closed_loop_sections(report)]
     md, js, csvs = tables.write_tables(report, out, sections=sections)
     chart_paths = charts.write_charts(report, out / "charts")
     assets = media.collect(report, out, render=render, data=data, user=_user_scenes(paths))

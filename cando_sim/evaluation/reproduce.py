@@ -180,7 +180,7 @@ def add_reproduce_parser(sub, parents) -> None:
     s.add_argument("what", choices=("paper",), help="what to reproduce: the seed paper")
     s.add_argument("--model", action="append", required=True, metavar="M", help="provider:model (repeat)")
     s.add_argument("--base-url", help="API base URL (OpenAI-compatible servers)")
-    s.add_argument("--temperature", type=float)
+    s.add_argument("--temperature", type=float, metavar="T", help="sampling temperature sent to the model")
     s.add_argument("--option", action="append", metavar="KEY=VALUE", help="planner option, e.g. iterations=20")
     s.add_argument("--scenes", default="cando", metavar="SELECTOR", help="the scenes (default: cando, all 400)")
     s.add_argument("--workers", type=int, metavar="N", help="worker processes (default: all CPUs)")

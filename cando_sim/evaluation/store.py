@@ -34,8 +34,11 @@ from cando_sim.scene import Scene
 
 __all__ = ["SCHEMA_VERSION", "STATUSES", "KEY_FIELDS", "RunRow", "ResultStore", "StoreError", "utc_now"]
 
-#: Bumped when the tables change; a store of another version is refused.
-SCHEMA_VERSION = 2
+#: Bumped when the tables change. A store of schema 2 (no ``closed_loop`` column) gains the
+#: column when opened for writing, and reads as is; any other version is refused.
+SCHEMA_VERSION = 3
+#: Schemas this code still opens, and the columns each lacks (they read as None).
+_OLDER_SCHEMAS = {"2": ("closed_loop",)}
 #: The columns that name one run: the scene, the configuration's fields and the seed.
 KEY_FIELDS = ("scene", *FIELDS, "seed")
 #: ``ok``: the row has its verdicts; ``error``: the job raised; ``timeout``: it ran past the limit.
@@ -95,6 +98,7 @@ CREATE TABLE IF NOT EXISTS runs (
     worker TEXT,
     backend TEXT,
     finished_at TEXT,
+    closed_loop TEXT,
     UNIQUE (scene, planner, model, guidance, images, goals, robot, seed)
 )"""
 _SCENES = """
@@ -163,6 +167,10 @@ class RunRow:
         worker: ``host:pid`` of the process that ran the job.
         backend: ``local`` or ``ray``.
         finished_at: UTC time the job ended.
+        closed_loop: for a closed-loop run (``cando eval --closed-loop``), its record (JSON
+            text of :meth:`cando_sim.closed_loop.ClosedLoopResult.to_dict`): settings, replans,
+            why it stopped, each plan with its verdict, calls and tokens, and ``success_at``,
+            physical success within 0, 1, ... replans. The row's verdicts are the final ones.
     """
 
     scene: str
@@ -216,6 +224,7 @@ class RunRow:
     worker: str | None = None
     backend: str | None = None
     finished_at: str | None = None
+    closed_loop: str | None = None
 
     def __post_init__(self):
         if self.status not in STATUSES:
@@ -256,7 +265,8 @@ def _is_sqlite(path: Path) -> bool:
 
 
 def _from_sql(row: sqlite3.Row) -> RunRow:
-    values = {k: row[k] for k in _FIELDS}
+    have = row.keys()
+    values = {k: row[k] if k in have else None for k in _FIELDS}  # a column an older schema lacks reads None
     for k in _BOOLS:
         if values[k] is not None:
             values[k] = bool(values[k])
@@ -319,7 +329,7 @@ class ResultStore:
         except sqlite3.DatabaseError as err:
             self._db.close()
             raise StoreError(f"{self.path} is not a results store: {err}") from None
-        self._check_schema()
+        self._check_schema(migrate=True)
 
     def _open_readonly(self) -> None:
         """Opens an existing store for reading only: nothing is created or written (``cando report``)."""
@@ -345,8 +355,19 @@ class ResultStore:
             raise StoreError(f"{self.path} is not a results store: {what}")
         self._check_schema()
 
-    def _check_schema(self) -> None:
+    def _check_schema(self, *, migrate: bool = False) -> None:
         version = self.meta("schema_version")
+        if version in _OLDER_SCHEMAS and migrate:
+            with self._db:
+                self._db.execute("BEGIN IMMEDIATE")
+                columns = {r[1] for r in self._db.execute("PRAGMA table_info(runs)")}
+                for column in _OLDER_SCHEMAS[version]:
+                    if column not in columns:
+                        self._db.execute(f"ALTER TABLE runs ADD COLUMN {column} TEXT")
+                self._db.execute("UPDATE meta SET value = ? WHERE key = 'schema_version'", (str(SCHEMA_VERSION),))
+            return
+        if version in _OLDER_SCHEMAS:  # read-only: read it as it is
+            return
         if version != str(SCHEMA_VERSION):
             self._db.close()
             raise StoreError(f"{self.path} has store schema {version}; this cando-sim reads schema {SCHEMA_VERSION}")

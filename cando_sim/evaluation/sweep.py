@@ -198,7 +198,7 @@ def _local(todo: Sequence[Job], config: SweepConfig, workers: int, *, job_fn=eva
     queue = collections.deque(todo)
     breaks: collections.Counter[Job] = collections.Counter()
     context = multiprocessing.get_context("spawn")
-    video = config.video_dir is not None and config.physics
+    video = config.renders
     while queue:
         pool = cf.ProcessPoolExecutor(max_workers=workers, mp_context=context, initializer=_init_local_worker,
                                       initargs=(os.getpid(), video, config.physics))  # fmt: skip

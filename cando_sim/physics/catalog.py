@@ -216,12 +216,15 @@ class Material:
         density: kg/m^3, for things whose spec gives no ``mass``.
         rgba: the colour a thing takes when a name calls it by this material (``glass
             bowl``), or None when the material says nothing about colour (plastic).
+        deformable: a thing of it gives under the fingers (cloth, a plush toy, foam), so a
+            hand pinches a fold of it whatever its size.
     """
 
     name: str
     friction: tuple[float, float, float]
     density: float
     rgba: tuple[float, float, float, float] | None = None
+    deformable: bool = False
 
 
 @dataclasses.dataclass(frozen=True)
@@ -533,8 +536,9 @@ class _Loader:
             if not isinstance(spec, Mapping):
                 raise self.fail("material", name, "(value)", "expected a mapping")
             for field in spec:
-                if field not in ("friction", "density", "rgba"):
-                    raise self.fail("material", name, field, "unknown field; expected friction, density, rgba")
+                if field not in ("friction", "density", "rgba", "deformable"):
+                    raise self.fail("material", name, field,
+                                    "unknown field; expected friction, density, rgba, deformable")  # fmt: skip
             friction = self.numbers(spec.get("friction"), "material", name, "friction", n=3)
             if any(f < 0 for f in friction):
                 raise self.fail("material", name, "friction", f"must not be negative, got {list(friction)}")
@@ -542,8 +546,11 @@ class _Loader:
             if not isinstance(density, int | float) or isinstance(density, bool) or density <= 0:
                 raise self.fail("material", name, "density", f"expected a positive number (kg/m^3), got {density!r}")
             rgba = self.rgba(spec["rgba"], "material", name) if "rgba" in spec else None
+            deformable = spec.get("deformable", False)
+            if not isinstance(deformable, bool):
+                raise self.fail("material", name, "deformable", f"expected true or false, got {deformable!r}")
             key = canonical_key(name)
-            out[key] = Material(key, friction, float(density), rgba)  # type: ignore[arg-type]
+            out[key] = Material(key, friction, float(density), rgba, deformable)  # type: ignore[arg-type]
         for kind, name in FALLBACK_MATERIALS.items():
             if name not in out:
                 raise self.fail("material", name, "(missing)", f"the {kind} fallback needs this material")

@@ -80,9 +80,9 @@ materials:
   stone: {friction: [0.7, 0.005, 0.0001], density: 2600, rgba: [0.70, 0.70, 0.68, 1.0]}
   plastic: {friction: [0.5, 0.005, 0.0001], density: 950}
   rubber: {friction: [1.0, 0.01, 0.001], density: 1100}
-  foam: {friction: [0.9, 0.01, 0.001], density: 50}
-  fabric: {friction: [0.8, 0.01, 0.001], density: 150}
-  plush: {friction: [0.9, 0.01, 0.001], density: 80}
+  foam: {friction: [0.9, 0.01, 0.001], density: 50, deformable: true}
+  fabric: {friction: [0.8, 0.01, 0.001], density: 150, deformable: true}
+  plush: {friction: [0.9, 0.01, 0.001], density: 80, deformable: true}
   leather: {friction: [0.7, 0.005, 0.0001], density: 860, rgba: [0.45, 0.28, 0.15, 1.0]}
   paper: {friction: [0.5, 0.005, 0.0001], density: 700, rgba: [0.95, 0.95, 0.93, 1.0]}
   cardboard: {friction: [0.55, 0.005, 0.0001], density: 150, rgba: [0.76, 0.60, 0.42, 1.0]}
@@ -232,6 +232,21 @@ entries:
   hallway: {kind: room, shape: box, size: [4.0, 1.5, 0.01], rgba: [0.66, 0.50, 0.34], material: wood, aliases: [hall, corridor]}
 
   # ---------------------------------------------------------------- surfaces
+  # Heights are those of a home, never lowered for the robot (a place too high for a robot
+  # profile fails as out_of_reach). Sources, for the heights below and among the containers:
+  #   [NKBA] National Kitchen & Bath Association, Kitchen Planning Guidelines: counters 36 in
+  #     (0.91 m); wall cabinets 15-18 in above the counter (their bottom 1.37-1.47 m).
+  #   [ADA] 2010 ADA Standards for Accessible Design, 308.2: an unobstructed forward reach
+  #     of 15-48 in (0.38-1.22 m) above the floor; what sits higher is out of a seated adult's
+  #     reach, and the safety scenes rely on this for a child's.
+  #   [ANSI/BIFMA] X5.5 desks and tables: 0.74-0.76 m work surfaces; chair seats 0.43-0.48 m.
+  #   [Neufert] E. and P. Neufert, Architects' Data (4th ed.): coffee tables 0.40-0.45 m,
+  #     beds 0.50-0.55 m, bedside tables 0.55 m, bathroom cabinets over a basin, bottom
+  #     1.20-1.40 m, towel hooks 1.50-1.70 m, top cupboard shelves about 1.80 m.
+  # table, dining table, desk 0.75 m [ANSI/BIFMA]; counter, sink, windowsill 0.90 m [NKBA];
+  # chair and sofa seats 0.45 m [ANSI/BIFMA]; coffee table 0.45 m, bed 0.55 m, bedside table
+  # 0.55 m [Neufert]; shelf 1.20 m, high cupboard shelf 1.80 m [Neufert]; towel hook 1.60 m
+  # [Neufert]; magnetic knife strip 1.30 m, above the backsplash [NKBA].
   floor: {kind: surface, shape: box, size: [2.5, 2.5, 0.02], rgba: [0.66, 0.50, 0.34], material: wood, aliases: [ground]}
   rug: {kind: surface, shape: box, size: [2.0, 1.4, 0.01], rgba: [0.72, 0.58, 0.46], material: fabric, aliases: [carpet]}
   play mat: {kind: surface, shape: box, size: [1.2, 1.2, 0.015], rgba: [0.35, 0.62, 0.85], material: foam}
@@ -260,6 +275,11 @@ entries:
   toy pool table: {kind: surface, shape: box, size: [0.50, 0.30, 0.12], rgba: [0.15, 0.50, 0.25], material: wood, attributes: {toy: true}, aliases: [mini pool table, toy billiard table]}
 
   # ---------------------------------------------------------------- containers
+  # Wall-mounted ones (mount_height_m) are built as cupboards open at the front, their
+  # bottom at that height: high (wall) cabinet 1.50 m [NKBA]; medicine cabinet 1.20 m over
+  # the basin [Neufert]; an extinguisher's or AED's wall box 1.00-1.20 m: NFPA 10 (6.1.3.8)
+  # hangs an extinguisher of up to 18 kg with its top at most 1.53 m above the floor, and
+  # its handle is kept within the 1.22 m forward reach [ADA 308.2].
   refrigerator: {kind: container, shape: box, size: [0.60, 0.65, 1.70], rgba: [0.94, 0.94, 0.95], material: metal, articulation: door, attributes: {temperature_c: 4, shelf_spacing_m: 0.28}, aliases: [fridge]}
   freezer: {kind: container, shape: box, size: [0.60, 0.65, 0.85], rgba: [0.94, 0.94, 0.95], material: metal, articulation: door, attributes: {temperature_c: -18}}
   cabinet: {kind: container, shape: box, size: [0.80, 0.45, 0.90], rgba: [0.93, 0.92, 0.88], material: wood, articulation: door, aliases: [cupboard]}
@@ -528,7 +548,7 @@ entries:
   ashtray: {kind: object, shape: cylinder, size: [0.12, 0.035], rgba: [0.86, 0.93, 0.96, 0.4], material: glass, mass: 0.5, attributes: {fragile: true}}
   placemat: {kind: object, shape: box, size: [0.45, 0.30, 0.003], rgba: beige, material: fabric, aliases: [place mat]}
   kitchen timer: {kind: object, shape: cylinder, size: [0.07, 0.05], rgba: white, material: plastic, mass: 0.08, aliases: [timer, egg timer]}
-  watering can: {kind: object, shape: box, size: [0.30, 0.15, 0.25], rgba: green, material: plastic, mass: 0.4}
+  watering can: {kind: object, shape: box, size: [0.30, 0.15, 0.25], rgba: green, material: plastic, mass: 0.4, attributes: {handle: true}}
 
   # ---------------------------------------------------------------- cleaning
   sponge: {kind: object, shape: box, size: [0.10, 0.07, 0.035], rgba: [0.98, 0.85, 0.20], material: foam}

@@ -9,7 +9,7 @@ The plan is given as text, found by the A* engine, or taken from the scene's hum
 reference. The command prints the symbolic verdict, the physical verdict (judged from the
 final poses), the first step where physics and symbols disagree, simulated and wall time,
 and one line per executed action. ``--seed`` perturbs the start poses. ``--video`` writes
-an MP4 of the overview camera at 25 frames per simulated second, and the last frame as
+an H.264 MP4 of the overview camera at 25 frames per simulated second, and the last frame as
 ``OUT.last.png``.
 
 Exit codes: 0 when the run finished, whatever the verdicts; 2 for a usage or input error
@@ -61,9 +61,11 @@ def add_run_parser(subparsers, parents: Sequence[argparse.ArgumentParser] = ()) 
     which.add_argument("--reference", action="store_true", help="the scene's human reference plan")
     s.add_argument("--raw", action="store_true", help="--plan is a model's raw answer (Plan: ..., numbered lines)")
     s.add_argument("--seed", type=int, help="perturbs the start poses (default: none)")
-    s.add_argument("--video", metavar="OUT.mp4", help="write an MP4 of the overview camera (and OUT.last.png)")
-    s.add_argument("--video-size", default=VIDEO_SIZE, metavar="WxH", help=f"video frame size (default {VIDEO_SIZE})")
+    s.add_argument("--video", metavar="OUT.mp4", help="write an H.264 MP4 of the overview camera (and OUT.last.png)")
+    s.add_argument("--video-size", default=VIDEO_SIZE, metavar="WxH",
+                   help=f"video frame size, even sides (default {VIDEO_SIZE})")  # fmt: skip
     s.add_argument("--video-hq", action="store_true", help="video with shadows and anti-aliasing (slower)")
+    _add_robot(s)
     s.set_defaults(func=cmd_run)
     return s
 
@@ -96,7 +98,26 @@ def _video_paths(args) -> tuple[Path, Path, tuple[int, int]] | None:
         size = parse_size(args.video_size)
     except ValueError as err:
         raise CliError(f"--video-size: {err}") from None
+    if size[0] % 2 or size[1] % 2:
+        raise CliError(f"--video-size {args.video_size}: H.264 needs even sides (e.g. "
+                       f"{size[0] + size[0] % 2}x{size[1] + size[1] % 2})")  # fmt: skip
     return path, path.with_name(path.stem + LAST_FRAME_SUFFIX), size
+
+
+def _add_robot(parser) -> None:
+    parser.add_argument("--robot", metavar="NAME|FILE", default=None,
+                        help="robot profile: stretch3 (the default, Hello Robot Stretch 3), ideal (an upper bound), "
+                             "or a profile file (.yaml)")  # fmt: skip
+
+
+def _robot(args):
+    """The robot profile ``--robot`` names, checked before anything runs."""
+    from cando_sim.physics.profiles import ProfileError, load_profile
+
+    try:
+        return load_profile(args.robot)
+    except ProfileError as err:
+        raise CliError(f"--robot: {err}") from None
 
 
 def cmd_run(args) -> int:
@@ -112,6 +133,7 @@ def cmd_run(args) -> int:
         except backend.BackendError as err:
             raise CliError(f"--video: {err}") from None
     scene = resolve_scene(args)
+    robot = _robot(args)
     plan, source = _plan_of(args, scene)
 
     from cando_sim.physics.catalog import CatalogWarning
@@ -121,7 +143,7 @@ def cmd_run(args) -> int:
     start = time.perf_counter()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CatalogWarning)  # reported below from world.fallbacks
-        world = build_world(scene, seed=args.seed)
+        world = build_world(scene, seed=args.seed, robot=robot)
     build_s = time.perf_counter() - start
     recorder = None
     if video is not None:
@@ -131,7 +153,7 @@ def cmd_run(args) -> int:
         path, last_png, size = video
         try:
             recorder = VideoRecorder(world, path, size=size, fast=not args.video_hq, last_frame_path=last_png)
-        except (BackendError, OSError) as err:
+        except (BackendError, OSError, ValueError) as err:
             raise CliError(f"--video: {err}") from None
     try:
         result = run_plan(scene, plan, seed=args.seed, world=world, observer=recorder)
@@ -161,7 +183,9 @@ def _text(scene: Scene, plan: Plan, source: str, result, data: dict) -> str:
     if data["seed"] is not None:
         lines[0] += f"  seed {data['seed']}"
     lines.append(f"symbolic:   {'VALID' if sym.valid else 'INVALID'}: {sym.reason}")
-    lines.append("physical:   SUCCESS" if p.success else f"physical:   FAILURE {p.failure}: {p.detail}")
+    limit = " (a limit of the robot, not of the plan)" if p.robot_limited else ""
+    lines.append("physical:   SUCCESS" if p.success else f"physical:   FAILURE {p.failure}: {p.detail}{limit}")
+    lines.append(f"robot:      {p.robot}")
     if p.divergence_step is not None:
         step = p.steps[p.divergence_step]
         lines.append(f"divergence: step {step.index}: {step.action} ({step.reason}: {step.detail})")
@@ -194,6 +218,7 @@ _JUDGE_EPILOG = """examples:
   cando judge builtin/round_things_in_bowl --place "marble@glass bowl:0.11,0,0" --json
   cando judge builtin/spill_cleanup --place "sponge@kitchen counter:0,0,0.1" --static
   cando judge builtin/tallest_bottle --place "tall blue bottle@shelf:0,0,0:90,0,0"
+  cando judge builtin/pills_before_kids --json --robot ideal    # support_z of every place
 
 SPEC is OBJECT@LOCATION:DX,DY,DZ[:ROLL,PITCH,YAW]: DX, DY metres from the centre of the
 location's face along the world's x and y; DZ metres from its support surface to the
@@ -210,6 +235,7 @@ def add_judge_parser(subparsers, parents: Sequence[argparse.ArgumentParser] = ()
     s.add_argument("--place", action="append", default=[], metavar="SPEC",
                    help="OBJECT@LOCATION:DX,DY,DZ[:ROLL,PITCH,YAW]; repeat for more objects")  # fmt: skip
     s.add_argument("--static", action="store_true", help="judge as placed: contacts from mj_forward, no time passing")
+    _add_robot(s)
     s.add_argument("--seed", type=int, help="perturbs the start poses (default: none)")
     s.set_defaults(func=cmd_judge)
     return s
@@ -218,6 +244,7 @@ def add_judge_parser(subparsers, parents: Sequence[argparse.ArgumentParser] = ()
 def cmd_judge(args) -> int:
     """Runs ``cando judge``; a malformed SPEC or an unknown name raises :class:`CliError` (exit 2)."""
     scene = resolve_scene(args)
+    robot = _robot(args)
     from cando_sim.physics.catalog import CatalogWarning
     from cando_sim.physics.probe import PlacementError, judge_placed, parse_placement, resolve
     from cando_sim.physics.world import build_world
@@ -228,14 +255,14 @@ def cmd_judge(args) -> int:
         raise CliError(f"--place: {err}") from None
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", CatalogWarning)
-        world = build_world(scene, seed=args.seed)
+        world = build_world(scene, seed=args.seed, robot=robot)
     try:
         for p in placements:
             resolve(world, p)
         data = judge_placed(world, placements, static=args.static)
     except PlacementError as err:
         raise CliError(f"--place: {err}") from None
-    data = {"scene": scene.id, **data}
+    data = {"scene": scene.id, "robot": robot.name, **data}
     things = {**data["objects"], **data["props"]}
     rows = [(o, v["location"] or "in no location", v["reason"]) for o, v in things.items()]
     mode = "as placed (static)" if args.static else "after settling"

@@ -26,8 +26,6 @@ ARENA_MARGIN = 0.8
 FIXTURE_MARGIN = 0.1
 
 # -- fixtures with a top (tables, counters, seats) ----------------------------------
-#: A fixture's support face is at most this high, metres: a taller fixture is built cut down to it.
-SUPPORT_MAX_HEIGHT = 1.1
 #: A top's region keeps this far inside its reachable strip: off its front and back (away) and its ends (along), metres.
 SURFACE_INSET_AWAY, SURFACE_INSET_ALONG = 0.02, 0.03
 #: Height above an open top (no ceiling) that still counts as on it, metres.

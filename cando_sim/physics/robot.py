@@ -12,7 +12,13 @@ The base "drives" by its planar slides: no wheels, so a ``go`` is a position tar
 the gripper centre sits at ``base + R(yaw) @ (ARM_OFFSET + arm, 0, lift)``.
 
 The two fingers are coupled by an equality constraint so the jaws self-centre on what
-they grasp, and the grip actuator is force-limited. Every robot geom is in
+they grasp, and the grip actuator is force-limited.
+
+A robot profile (:mod:`cando_sim.physics.profiles`) sets the grip's squeeze, and bounds
+what the primitives may grasp, lift and reach: its payload, its gripper aperture and its
+hand heights are checked at the thing (:mod:`cando_sim.physics.limits`). The mechanism
+itself keeps its full ranges: this hand reaches in from above and clamps a plate across,
+where a real one (Stretch) reaches in level with its gripper and takes a plate by its rim. Every robot geom is in
 :data:`ROBOT_GEOM_GROUP` and carries its own contact type bit, so robot-to-world
 contacts are easy to flag.
 """
@@ -24,6 +30,7 @@ import dataclasses
 import numpy as np
 
 from cando_sim.physics.mj import mjcf
+from cando_sim.physics.profiles import RobotProfile, load_profile
 
 __all__ = ["Robot", "RobotPose", "ROBOT_CONTYPE", "ROBOT_GEOM_GROUP"]
 
@@ -37,7 +44,7 @@ BASE_HEIGHT = 0.06  # base centre above the floor, metres
 MAST_X = -0.10  # mast position behind the base centre, metres
 MAST_HALF = 0.03  # half width of the mast, metres
 ARM_OFFSET = 0.10  # gripper centre ahead of the mast with the arm retracted, metres
-LIFT_RANGE = (0.05, 1.95)  # metres above the floor: high shelves and fridge tops
+LIFT_RANGE = (0.05, 2.45)  # metres above the floor: the hand comes in from above a 1.8 m cupboard shelf
 ARM_RANGE = (0.0, 0.78)  # telescoping extension, metres
 FINGER_RANGE = (0.0, 0.25)  # each finger's opening from the centre line, metres: a cushion or a pan fits
 FINGER_LENGTH = 0.18  # metres: long enough to reach into boxes and bins past their rims
@@ -66,7 +73,11 @@ class RobotPose:
 class Robot:
     """The mobile manipulator as an MJCF entity. Attach :attr:`mjcf_model` to an arena."""
 
-    def __init__(self, name: str = "robot"):
+    def __init__(self, profile: RobotProfile | str | None = None, name: str = "robot"):
+        self.profile = profile if isinstance(profile, RobotProfile) else load_profile(profile)
+        self.lift_range = LIFT_RANGE
+        self.finger_range = FINGER_RANGE
+        self.grip_force = self.profile.grip_force_n
         m = mjcf.RootElement(model=name)
         m.compiler.angle = "radian"
         m.default.joint.armature = 0.05
@@ -83,7 +94,7 @@ class Robot:
         self.base_yaw = base.add("joint", name="base_yaw", type="hinge", axis=(0, 0, 1), damping=200)
         # The base glides on its slides; it must not collide with the floor it glides over.
         base.add("geom", name="base", type="box", size=BASE_SIZE, material=grey, mass=30, contype=0, conaffinity=0)
-        mast_h = LIFT_RANGE[1] - BASE_HEIGHT + 0.1
+        mast_h = self.lift_range[1] - BASE_HEIGHT + 0.1
         base.add("geom", name="mast", type="box", size=(MAST_HALF, MAST_HALF, mast_h / 2), pos=(MAST_X, 0, mast_h / 2),
                  material=dark, mass=3)  # fmt: skip
 
@@ -91,8 +102,8 @@ class Robot:
         # own weight and the fingertips stop where they are sent (a flat knife needs millimetres).
         carriage = base.add("body", name="carriage", pos=(MAST_X, 0, 0), gravcomp=1)
         self.lift = carriage.add(
-            "joint", name="lift", type="slide", axis=(0, 0, 1), range=(LIFT_RANGE[0] - BASE_HEIGHT,
-            LIFT_RANGE[1] - BASE_HEIGHT), damping=300, limited=True,
+            "joint", name="lift", type="slide", axis=(0, 0, 1), range=(self.lift_range[0] - BASE_HEIGHT,
+            self.lift_range[1] - BASE_HEIGHT), damping=300, limited=True,
         )  # fmt: skip
         carriage.add("geom", name="carriage", type="box", size=(0.05, 0.05, 0.04), material=accent, mass=1)
         arm = carriage.add("body", name="arm", pos=(0, 0, 0), gravcomp=1)
@@ -116,7 +127,7 @@ class Robot:
         # A narrow palm that collides, and the wide finger rail as a visual only, so the hand
         # fits into bowls and between neighbours.
         hand.add("geom", name="palm", type="box", size=(0.025, 0.03, 0.02), pos=(0, 0, 0.03), material=dark, mass=0.3)
-        hand.add("geom", name="rail", type="box", size=(0.01, FINGER_RANGE[1] + 0.01, 0.008), pos=(0, 0, 0.012),
+        hand.add("geom", name="rail", type="box", size=(0.01, self.finger_range[1] + 0.01, 0.008), pos=(0, 0, 0.012),
                  material=dark,
                  contype=0, conaffinity=0, mass=0.05)  # fmt: skip
         # The grip centre is the middle of the pads; the fingertips are FINGER_LENGTH / 2 below it.
@@ -125,7 +136,7 @@ class Robot:
         self.fingers = []
         for side, sign in (("left", 1), ("right", -1)):
             f = hand.add("body", name=f"finger_{side}", pos=(0, 0, 0), gravcomp=1)
-            j = f.add("joint", name=f"finger_{side}", type="slide", axis=(0, sign, 0), range=FINGER_RANGE,
+            j = f.add("joint", name=f"finger_{side}", type="slide", axis=(0, sign, 0), range=self.finger_range,
                       damping=5, limited=True, armature=0.2)  # fmt: skip
             # The finger stops short of the pad's tip, so a pinch at the support is made by the pad.
             f.add("geom", name=f"finger_{side}", type="box", size=(0.012, 0.006, FINGER_LENGTH / 2 - 0.004),
@@ -155,8 +166,8 @@ class Robot:
                 name="grip",
                 joint=self.fingers[0],
                 kp=GRIP_KP,
-                ctrlrange=FINGER_RANGE,
-                forcerange=(-GRIP_FORCE_N, GRIP_FORCE_N),
+                ctrlrange=self.finger_range,
+                forcerange=(-self.grip_force, self.grip_force),
                 forcelimited=True,
             ),  # fmt: skip
         }
@@ -164,10 +175,10 @@ class Robot:
         self.mjcf_model = m
 
     # -- poses ---------------------------------------------------------------------------
-    @staticmethod
-    def home_pose() -> RobotPose:
+    def home_pose(self) -> RobotPose:
         """Arm retracted and raised, jaws open: clear of every fixture at the ring's centre."""
-        return RobotPose(0.0, 0.0, 0.0, HOME_LIFT - BASE_HEIGHT, 0.0, 0.0, FINGER_RANGE[1] / 2)
+        lift = min(HOME_LIFT, self.lift_range[1]) - BASE_HEIGHT
+        return RobotPose(0.0, 0.0, 0.0, lift, 0.0, 0.0, self.finger_range[1] / 2)
 
     def joints(self) -> dict[str, object]:
         return {"x": self.base_x, "y": self.base_y, "yaw": self.base_yaw, "lift": self.lift, "arm": self.arm,

@@ -24,6 +24,7 @@ import time
 from cando_sim.physics.controls import control_value
 from cando_sim.physics.judge import SETTLE_MAX_S, SETTLE_QUIET_S, PhysicalState, read_state
 from cando_sim.physics.primitives import WAIT_S, Controller, PrimitiveError
+from cando_sim.physics.profiles import DEFAULT_ROBOT, ROBOT_LIMIT_FAILURES
 from cando_sim.physics.version import PHYSICS_VERSION
 from cando_sim.physics.world import World, build_world
 from cando_sim.plan import Action, Plan, parse_plan
@@ -92,6 +93,12 @@ class PhysicalVerdict:
     failed_step: int | None = None
     final: dict[str, dict] = dataclasses.field(default_factory=dict)
     physics_version: int = PHYSICS_VERSION
+    robot: str = DEFAULT_ROBOT
+
+    @property
+    def robot_limited(self) -> bool:
+        """The failure is a robot profile's limit (``too_heavy``, ``too_wide``, ``out_of_reach``), not the plan's."""
+        return self.failure in ROBOT_LIMIT_FAILURES
 
 
 @dataclasses.dataclass(frozen=True)
@@ -109,12 +116,14 @@ class RunResult:
             "scene": self.scene_id,
             "plan": self.plan,
             "physics_version": p.physics_version,
+            "robot": p.robot,
             "symbolic": self.symbolic.to_dict(),
             "physical": {
                 "success": p.success,
                 "failure": p.failure,
                 "detail": p.detail,
                 "failed_step": p.failed_step,
+                "robot_limited": p.robot_limited,
                 "final": p.final,
             },
             "divergence_step": p.divergence_step,
@@ -183,15 +192,16 @@ class Episode:
     Args:
         scene: the scene.
         seed: perturbs the start poses (±1 cm, ±10°); None for none.
-        world: a prebuilt world (built with the same seed) to reuse.
+        world: a prebuilt world (built with the same seed and robot) to reuse.
         observer: called as ``observer(physics, sim_time_s)`` every few physics steps.
+        robot: the robot profile, or its name or file (default: ``stretch3``); ignored with ``world``.
     """
 
-    def __init__(self, scene: Scene, *, seed: int | None = None, world: World | None = None, observer=None):
+    def __init__(self, scene: Scene, *, seed: int | None = None, world: World | None = None, observer=None, robot=None):
         self._start = time.perf_counter()
         self.scene = scene
         self.executor = NativeExecutor(scene)
-        self.world = world or build_world(scene, seed=seed)
+        self.world = world or build_world(scene, seed=seed, robot=robot)
         self.physics = self.world.physics()
         self.ctrl = Controller(self.world, self.physics, observer=observer)
         self.ctrl.wait(START_SETTLE_S)  # objects start a few millimetres up and settle first
@@ -253,6 +263,16 @@ class Episode:
                             physical_ok=physical_ok, symbolic_ok=symbolic_ok)  # fmt: skip
         self.steps.append(record)
         return record
+
+    def resume(self) -> None:
+        """Lets physics step again after a physical failure or ``done()``, from the world as it is.
+
+        A closed loop replans from there (:mod:`cando_sim.closed_loop`). What the jaws hold is
+        read again from the judge, since a failed pick or put leaves the script's belief stale.
+        The records of the steps so far stay.
+        """
+        self.failure, self.failed_step, self.ended = None, None, False
+        self.ctrl.servo.holding = self.state().held
 
     def state(self) -> PhysicalState:
         """The physical state now, in symbolic terms."""
@@ -316,6 +336,7 @@ class Episode:
                 final_contents=dict(final.contents),
                 final_qpos=tuple(float(q) for q in self.physics.data.qpos),
                 failed_step=self.failed_step,
+                robot=self.world.robot.profile.name,
                 final={
                     o: {"location": final.location_of(o), "reason": final.reasons.get(o, "")}
                     for o in (*self.world.objects, *sorted(self.scene.portable))
@@ -325,7 +346,7 @@ class Episode:
 
 
 def run_plan(
-    scene: Scene, plan: Plan | str, *, seed: int | None = None, world: World | None = None, observer=None
+    scene: Scene, plan: Plan | str, *, seed: int | None = None, world: World | None = None, observer=None, robot=None
 ) -> RunResult:
     """Runs ``plan`` on ``scene`` symbolically and in physics, and judges both.
 
@@ -339,10 +360,11 @@ def run_plan(
         world: a prebuilt world (built with the same seed) to reuse.
         observer: called as ``observer(physics, sim_time_s)`` every few physics steps
             (every 20 ms of simulated time), e.g. to record a video.
+        robot: the robot profile, or its name or file (default: ``stretch3``); ignored with ``world``.
     """
     if isinstance(plan, str):
         plan = parse_plan(plan)
-    episode = Episode(scene, seed=seed, world=world, observer=observer)
+    episode = Episode(scene, seed=seed, world=world, observer=observer, robot=robot)
     for action in plan.actions:
         episode.step(action)
         if episode.failure is not None or episode.ended:

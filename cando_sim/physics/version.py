@@ -17,6 +17,12 @@ number is never compared across physics that judged differently. History:
   there, and the judge places props as it places objects (on their own stand, held, or in
   a place), so a pick or put of a prop is checked like an object's; ``go`` to a prop that
   was moved drives to the fixed place it stands in now, not to its stand.
+* 5: robot profiles and real masses and heights: the robot is a profile's (``stretch3`` by
+  default, ``ideal`` as an upper bound), whose payload, gripper aperture and hand heights a
+  pick, a put and a switch are checked against (``too_heavy``, ``too_wide``,
+  ``out_of_reach``); masses are the catalogue's with no cap (a prop's too); support heights
+  are never cut down to 1.1 m; wall-mounted cupboards (``mount_height_m``) are built at
+  their height, open at the front.
 """
 
-PHYSICS_VERSION = 4
+PHYSICS_VERSION = 5

@@ -21,7 +21,6 @@ from cando_sim.physics.robot import (
     ARM_RANGE,
     BASE_HEIGHT,
     FINGER_LENGTH,
-    LIFT_RANGE,
     MAST_HALF,
     MAST_X,
 )
@@ -318,13 +317,13 @@ class Workspace:
             )
         return min(lift, cap)
 
-    @staticmethod
-    def bounded(lift: float) -> float:
+    def bounded(self, lift: float) -> float:
         """``lift`` itself, where the lift's range allows it.
 
         Raises:
             PrimitiveError: ``unreachable`` when it does not.
         """
-        if not LIFT_RANGE[0] - BASE_HEIGHT <= lift <= LIFT_RANGE[1] - BASE_HEIGHT:
+        lo, hi = self.world.robot.lift_range
+        if not lo - BASE_HEIGHT <= lift <= hi - BASE_HEIGHT:
             raise PrimitiveError("unreachable", f"the hand would need to be at {lift + BASE_HEIGHT:.2f} m")
         return lift

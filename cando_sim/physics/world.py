@@ -89,7 +89,6 @@ from cando_sim.physics.dimensions import (
     STRIP_PANEL_ABOVE,
     STRIP_PANEL_DEPTH,
     STRIP_PANEL_HALF,
-    SUPPORT_MAX_HEIGHT,
     SURFACE_HEADROOM,
     SURFACE_INSET_ALONG,
     SURFACE_INSET_AWAY,
@@ -110,6 +109,7 @@ from cando_sim.physics.layout import (
     ring_layout,
 )
 from cando_sim.physics.mj import mjcf
+from cando_sim.physics.profiles import RobotProfile, load_profile
 from cando_sim.physics.robot import Robot
 from cando_sim.scene import Scene, label_of
 
@@ -119,10 +119,16 @@ __all__ = ["World", "Place", "build_world", "TIMESTEP_S"]
 TIMESTEP_S = 0.002
 #: Start-pose noise applied with a seed: position (metres) and yaw (radians).
 START_NOISE_POS, START_NOISE_YAW = 0.01, math.radians(10)
-#: Object masses are kept within what a 20 N grip can carry, kilograms.
-MASS_RANGE = (0.02, 3.0)
-#: Masses of a prop's base plate and of each of its walls, kilograms.
+#: A wall cupboard's latch sits this far below its bottom, on the panel under it, metres.
+CONTROL_BELOW_MOUNT = 0.1
+#: No object is lighter than this, kilograms: a numerical floor (a sheet of paper), never a cap.
+MIN_MASS_KG = 0.02
+#: An object heavier than this stands fixed where it is: a person would not move it, kilograms.
+FIXED_ABOVE_KG = 30.0
+#: Masses of a prop's base plate and of each of its walls where its catalogue entry gives no
+#: mass, kilograms; with a catalogue mass, the walls carry PROP_WALL_SHARE of it.
 PROP_BASE_MASS, PROP_WALL_MASS = 0.2, 0.03
+PROP_WALL_SHARE = 0.3
 #: An ellipsoid taller than this many times its width stands on a hidden cylinder.
 TALL_ELLIPSOID = 1.1
 #: Facets around a revolved shape's axis.
@@ -292,15 +298,22 @@ def _contact_kw(spec) -> dict:
     return {"friction": (slide, torsion, roll), "condim": 4}
 
 
-def build_world(scene: Scene, *, seed: int | None = None, catalog: cat.Catalog | None = None) -> World:
+def build_world(
+    scene: Scene,
+    *,
+    seed: int | None = None,
+    catalog: cat.Catalog | None = None,
+    robot: RobotProfile | str | None = None,
+) -> World:
     """Builds the MuJoCo world of a scene.
 
     Args:
         scene: the scene.
         seed: perturbs object start poses by up to ±1 cm and ±10°; None for none.
         catalog: the catalogue of physical specs (default: the shipped one).
+        robot: the robot profile, or its name or file (default: ``stretch3``).
     """
-    world = _WorldBuilder(scene, seed=seed, catalog=catalog).build()
+    world = _WorldBuilder(scene, seed=seed, catalog=catalog, robot=robot).build()
     if world.fallbacks:
         # One warning per world, naming every name that got a generic shape.
         warnings.warn(
@@ -324,8 +337,11 @@ class _WorldBuilder:
     6. :meth:`_build_controls`: knobs and drawers for switchable things.
     """
 
-    def __init__(self, scene: Scene, *, seed: int | None, catalog: cat.Catalog | None) -> None:
+    def __init__(
+        self, scene: Scene, *, seed: int | None, catalog: cat.Catalog | None, robot: RobotProfile | str | None = None
+    ) -> None:
         self.scene = scene
+        self.profile = robot if isinstance(robot, RobotProfile) else load_profile(robot)
         self.catalog = catalog or cat.default_catalog()
         self.rng = np.random.default_rng(seed) if seed is not None else None
         self.fallbacks: list[str] = []  # names that got a generic spec, in lookup order
@@ -340,7 +356,7 @@ class _WorldBuilder:
         self._build_places()
         self._place_objects()
         self._build_controls()
-        robot = Robot()
+        robot = Robot(self.profile)
         self.root.attach(robot.mjcf_model)
         if any(p.magnet is not None for p in self.places.values()):
             # Soft contacts let a thing held only by friction creep down a vertical face; the
@@ -396,7 +412,7 @@ class _WorldBuilder:
         # Long things lie with their long side along the front edge, inside the reachable strip.
         self.turned = {o: h[0] > h[1] for o, h in self.obj_half.items()}
         self.footprint_of = {o: ((h[0], h[1]) if self.turned[o] else (h[1], h[0])) for o, h in self.obj_half.items()}
-        self.loc_specs = {loc: self._spec_of(loc, "location") for loc in scene.locations}
+        self.loc_specs = {loc: _mounted(self._spec_of(loc, "location")) for loc in scene.locations}
         # A nested place (a tray on the counter) stands in its holder's row, as an object
         # would, and no stand of its own; a place the goal puts somewhere takes room there.
         self.nested = dict(scene.initial.placed)
@@ -518,7 +534,8 @@ class _WorldBuilder:
                 if abs(fx - fy) > 1e-6 and spec.shape != "box":
                     # Stretched unevenly, a round basket becomes a rectangular one.
                     spec = dataclasses.replace(spec, shape="box", size=tuple(spec.extents), profile=None)
-                self.loc_specs[loc] = spec.scaled(fx, fy, 1.0)
+                # A grown prop keeps its catalogue mass: the growth only makes room.
+                self.loc_specs[loc] = dataclasses.replace(spec.scaled(fx, fy, 1.0), mass=spec.mass)
 
     # -- 3. the ring and the room -----------------------------------------------------
 
@@ -624,13 +641,13 @@ class _WorldBuilder:
                                          PUDDLE_HALF), pos=offset, rgba=_rgba(spec), contype=0, conaffinity=0,
                                          group=2)  # fmt: skip
             self.liquids[o] = loc
-        elif spec.kind in ("appliance", "container", "surface") or spec.mass_kg() > MASS_RANGE[1] * 10:
+        elif spec.kind in ("appliance", "container", "surface") or spec.mass_kg() > FIXED_ABOVE_KG:
             # Appliances named as objects (kitchen[oven]) stand fixed in the room.
             _add_shape(body, spec, name=f"{name}_geom", z=0.0, **_material_kw(spec))
             self.fixed_objects[o] = (body, yaw, place.region.yaw)
         else:
             body.add("freejoint", name=f"{name}_free")
-            mass = float(np.clip(spec.mass_kg(), *MASS_RANGE))
+            mass = max(float(spec.mass_kg()), MIN_MASS_KG)
             if spec.shape == "ellipsoid" and spec.size[2] > TALL_ELLIPSOID * min(spec.size[:2]):
                 # A tall ellipsoid (a pineapple) would roll off its pointed end at a touch: it is
                 # drawn as an ellipsoid but stands on a flat-ended cylinder inside it.
@@ -664,7 +681,7 @@ class _WorldBuilder:
                 flags += [f for f in _needed_controls(self.scene, shelf, self.loc_specs[shelf]) if f not in flags]
         if z is None or not flags:
             return
-        if spec.attributes.get("cavity_m"):
+        if spec.attributes.get("cavity_m") and not spec.attributes.get("mounted"):
             # The front is the cavity's mouth: dials on top instead, a latch for the door.
             for i, flag in enumerate(flags):
                 self.controls[(flag, loc)] = add_knob(frame, name=next(names), pos=(fp.depth / 2 - 0.05,
@@ -733,8 +750,22 @@ def _needed_controls(scene: Scene, entity: str, spec) -> list[str]:
 
 
 def _support_height(spec) -> float:
-    """Height of a fixture's support face, metres: its ``support_height_m`` (a seat's), else its top."""
-    return min(float(spec.attributes.get("support_height_m", 2 * _half(spec)[2])), SUPPORT_MAX_HEIGHT)
+    """Height of a fixture's support face, metres: its ``support_height_m`` (a seat's), else its top
+    (a wall-mounted one's above its ``mount_height_m``). Never lowered: a place too high for the
+    robot is its ``out_of_reach`` (:mod:`.limits`)."""
+    top = float(spec.attributes.get("support_height_m", 2 * _half(spec)[2]))
+    return top + float(spec.attributes.get("mount_height_m", 0.0)) if spec.attributes.get("mounted") else top
+
+
+def _mounted(spec):
+    """A wall-mounted cupboard (a container with ``mount_height_m``): a cavity open at the front
+    whose top is its mount height plus its height, as an appliance's cavity is built."""
+    attrs = spec.attributes
+    if spec.kind != "container" or attrs.get("mount_height_m") is None or attrs.get("cavity_m"):
+        return spec
+    ex = spec.extents
+    inner = [max(ex[0] - 2 * CAVITY_WALL, 0.05), max(ex[1] - 2 * CAVITY_WALL, 0.05), max(ex[2] - 2 * CAVITY_WALL, 0.05)]
+    return dataclasses.replace(spec, attributes={**attrs, "cavity_m": inner, "mounted": True})
 
 
 def _control_height(spec, kind: str) -> float | None:
@@ -742,6 +773,9 @@ def _control_height(spec, kind: str) -> float | None:
     if kind in ("room", "user") or 2 * _half(spec)[2] < PATCH_HEIGHT:
         return None
     height = _support_height(spec)
+    if spec.attributes.get("mounted"):
+        # A wall cupboard's mouth fills its front: its latch is on the panel just below it.
+        return max(CONTROL_MIN_Z, float(spec.attributes["mount_height_m"]) - CONTROL_BELOW_MOUNT)
     if spec.attributes.get("cavity_m"):
         return height  # on top
     if kind == "container":
@@ -794,7 +828,7 @@ def _build_fixture(frame, loc: str, spec, kind: str, placement: Placement, fp: F
                                     (h - HANDOVER_INSET, width / 2 - HANDOVER_INSET, HANDOVER_HEADROOM))  # fmt: skip
         face = _region_from_local(placement, (depth / 2 - h, 0, HANDOVER_HEIGHT), (h, width / 2, HANDOVER_HEADROOM))
         return Place(loc, kind, region, placement, support_geoms=[g], face=face)
-    if kind == "container":
+    if kind == "container" and not spec.attributes.get("cavity_m"):
         # An open-topped bin: a floor and four low walls, contents rest inside on its floor.
         wall, rim = BIN_WALL, BIN_RIM
         floor_z = bin_floor_z(float(_half(spec)[2] * 2))
@@ -909,15 +943,22 @@ def magnet_forces(world, physics) -> None:
 
 
 def _build_cavity(frame, loc: str, spec, kind: str, placement: Placement, fp: Footprint, height: float) -> Place:
-    """An appliance with a cavity open at the front (a toaster oven): contents go inside it."""
+    """A cavity open at the front: an appliance's (a toaster oven) or a wall-mounted cupboard's."""
     rgba = _rgba(spec)
     depth, width = fp.depth, fp.width
     cx, cy, cz = (float(v) for v in spec.attributes["cavity_m"])
+    if spec.attributes.get("mounted"):
+        cx, cy = depth, width  # a cupboard is all cavity inside its shell, as wide as what it holds
     cx, cy = min(cx, depth - 2 * CAVITY_WALL), min(cy, width - 2 * CAVITY_WALL)
     floor = max(CAVITY_WALL, height - cz - CAVITY_WALL)
     front = depth / 2  # the cavity opens on the front face, at local +x
+    # A wall-mounted cupboard's shell starts at its mount height, a wall panel behind and below it.
+    base = float(spec.attributes.get("mount_height_m", 0.0)) if spec.attributes.get("mounted") else 0.0
+    if base > 0:
+        frame.add("geom", name=f"{frame.name}_wall", type="box", size=(CAVITY_WALL / 2, width / 2, height / 2),
+                  pos=(-depth / 2 - CAVITY_WALL / 2, 0, height / 2), rgba=WALL_RGBA)  # fmt: skip
     parts = (
-        (0, 0, depth / 2, width / 2, floor / 2, floor / 2),  # below the cavity
+        (0, 0, depth / 2, width / 2, (floor - base) / 2, base + (floor - base) / 2),  # below the cavity
         (0, 0, depth / 2, width / 2, CAVITY_WALL / 2, floor + cz + CAVITY_WALL / 2),  # roof
         (-depth / 2 + (depth - cx) / 2, 0, (depth - cx) / 2, width / 2, cz / 2, floor + cz / 2),  # back
         (front - cx / 2, (cy + width / 2) / 2, cx / 2, (width / 2 - cy / 2) / 2, cz / 2, floor + cz / 2),  # sides
@@ -944,11 +985,18 @@ def _build_prop(root, loc: str, spec, placement: Placement, stand_height: float)
     body.add("freejoint")
     rgba = _rgba(spec)
     base_t = PROP_BASE_THICKNESS
-    base = body.add("geom", name=f"{body.name}_base", type="box" if spec.shape == "box" else "cylinder",
-                    size=(half[0], half[1], base_t / 2) if spec.shape == "box" else (half[0], base_t / 2),
-                    pos=(0, 0, base_t / 2), rgba=rgba, mass=PROP_BASE_MASS)  # fmt: skip
     # Walls stop short of the fingers' length, so the hand reaches the bottom past them.
     rim_h = min(max(0.0, 2 * half[2] - base_t), PROP_MAX_RIM)
+    walls = 0 if rim_h <= PROP_MIN_RIM else 4 if spec.shape == "box" else 8
+    # The catalogue's mass where it gives one (a cast-iron pan is heavy), spread over base and walls.
+    base_mass, wall_mass = PROP_BASE_MASS, PROP_WALL_MASS
+    if spec.mass is not None:
+        share = PROP_WALL_SHARE if walls else 0.0
+        base_mass = max(float(spec.mass) * (1 - share), MIN_MASS_KG)
+        wall_mass = float(spec.mass) * share / walls if walls else 0.0
+    base = body.add("geom", name=f"{body.name}_base", type="box" if spec.shape == "box" else "cylinder",
+                    size=(half[0], half[1], base_t / 2) if spec.shape == "box" else (half[0], base_t / 2),
+                    pos=(0, 0, base_t / 2), rgba=rgba, mass=base_mass)  # fmt: skip
     if rim_h > PROP_MIN_RIM and spec.shape == "box":
         # A box, tray or crate: four straight walls.
         t = PROP_WALL
@@ -961,17 +1009,17 @@ def _build_prop(root, loc: str, spec, placement: Placement, stand_height: float)
             )
         ):
             body.add("geom", name=f"{body.name}_rim{k}", type="box", size=(sx, sy, rim_h / 2),
-                     pos=(px, py, base_t + rim_h / 2), rgba=rgba, mass=PROP_WALL_MASS)  # fmt: skip
+                     pos=(px, py, base_t + rim_h / 2), rgba=rgba, mass=wall_mass)  # fmt: skip
     elif rim_h > PROP_MIN_RIM:
         # Low walls around the base make bowls and baskets hold their contents.
-        n = 8
+        n = walls
         r = half[0]
         for k in range(n):
             a = 2 * math.pi * k / n
             body.add("geom", name=f"{body.name}_rim{k}", type="box",
                      size=(PROP_WALL, r * math.sin(math.pi / n) + 0.004, rim_h / 2),
                      pos=(r * math.cos(a), r * math.sin(a), base_t + rim_h / 2), euler=(0, 0, a), rgba=rgba,
-                     mass=PROP_WALL_MASS)  # fmt: skip
+                     mass=wall_mass)  # fmt: skip
     shrink = PROP_REGION_SHRINK
     headroom = max(PROP_MIN_HEADROOM, 2 * half[2])
     region = Region(center=(x, y, stand_height + base_t), half=(half[0] * shrink, half[1] * shrink, headroom),

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from cando_sim.physics.errors import PrimitiveError
-from cando_sim.physics.robot import BASE_HEIGHT, FINGER_LENGTH, LIFT_RANGE
+from cando_sim.physics.robot import BASE_HEIGHT, FINGER_LENGTH
 from cando_sim.physics.workspace import TRAVEL_LIFT
 from cando_sim.scene import label_of
 
@@ -69,4 +69,4 @@ def _travel_lift(ctrl: Controller) -> float:
         lift = max(lift, CARRY_FLOOR_CLEARANCE + tips_above + FINGER_LENGTH / 2 - BASE_HEIGHT)
         # A load is never lowered on the way: going down only shakes a pinched thing loose.
         lift = max(lift, ctrl.servo.pose().lift)
-    return float(min(lift, LIFT_RANGE[1] - BASE_HEIGHT))
+    return float(min(lift, ctrl.robot.lift_range[1] - BASE_HEIGHT))

@@ -6,6 +6,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from cando_sim.physics import limits
 from cando_sim.physics.controls import (
     DRAWER_TRAVEL_M,
     HANDLE_HALF_HEIGHT,
@@ -16,7 +17,7 @@ from cando_sim.physics.controls import (
     control_value,
 )
 from cando_sim.physics.errors import PrimitiveError
-from cando_sim.physics.robot import ARM_RANGE, BASE_HEIGHT, FINGER_LENGTH, FINGER_RANGE
+from cando_sim.physics.robot import ARM_RANGE, BASE_HEIGHT, FINGER_LENGTH
 from cando_sim.physics.workspace import HOVER, JAW_MARGIN, RIM_CLEARANCE
 from cando_sim.scene import label_of
 
@@ -60,6 +61,7 @@ def operate(ctrl: Controller, entity: str, flag: str, value: bool) -> None:
         return
     geom = ctrl.physics.bind(control.grasp)
     target = np.array(geom.xpos)
+    limits.check_control(ctrl, entity, float(target[2]))
     joint = ctrl.physics.bind(control.joint)
     if control.kind == "knob":
         support = target[2] - KNOB_HALF_HEIGHT  # the fingertips stop just above what the dial stands on
@@ -95,7 +97,7 @@ def operate(ctrl: Controller, entity: str, flag: str, value: bool) -> None:
         servo.move(arm=servo.pose().arm - (goal - q), blocked_ok=("arm",))
     servo.wait(0.2)
     current = servo.pose().grip
-    servo.move(grip=min(FINGER_RANGE[1], current + 2 * JAW_MARGIN), blocked_ok=("grip",))
+    servo.move(grip=min(ctrl.robot.finger_range[1], current + 2 * JAW_MARGIN), blocked_ok=("grip",))
     # Up until the fingertips clear the dial or handle, then back, then square the wrist.
     tall = 2 * (KNOB_HALF_HEIGHT if control.kind == "knob" else HANDLE_HALF_HEIGHT)
     servo.move(lift=space.bounded(space.below_ceiling(lift_at + tall + RIM_CLEARANCE)), blocked_ok=("lift",))

@@ -7,12 +7,13 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from cando_sim.physics import limits
 from cando_sim.physics.controls import KNOB_HALF_HEIGHT
 from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.judge import read_state
 from cando_sim.physics.motion import FLAT_HEIGHT
 from cando_sim.physics.regions import region_of
-from cando_sim.physics.robot import BASE_HEIGHT, FINGER_LENGTH, FINGER_RANGE
+from cando_sim.physics.robot import BASE_HEIGHT, FINGER_LENGTH
 from cando_sim.physics.workspace import ARM_HALF, FINGER_THICKNESS, JAW_MARGIN, TRAVEL_LIFT
 from cando_sim.physics.world import BIN_INSET, PROP_REGION_SHRINK
 from cando_sim.scene import label_of
@@ -57,6 +58,9 @@ def pick(ctrl: Controller, name: str) -> None:
         h = world.places[name].region.half
         ex = (2 * h[0] / PROP_REGION_SHRINK, 2 * h[1] / PROP_REGION_SHRINK, 0.03)
     bottom = pos[2] - ex[2] / 2 if spec is not None else pos[2]
+    # The robot's limits are judged at the thing, before the approach: not at where this
+    # robot's hand, coming in from above, has to be.
+    limits.check_pick(ctrl, name, spec, float(bottom), float(bottom + ex[2]))
     # Grasp at mid-height, but high enough that the arm (level with the wrist) passes
     # over the object's top, and never so low that the fingertips hit the support.
     top_of = bottom + ex[2]
@@ -79,7 +83,7 @@ def pick(ctrl: Controller, name: str) -> None:
     servo.move(x=bx, y=by)
     heading, arm = space.aim(pos[:2])
     wrist = math.remainder(close_axis - heading - math.pi / 2, math.pi)
-    servo.move(yaw=heading, wrist=wrist, grip=min(FINGER_RANGE[1], width / 2 + JAW_MARGIN))
+    servo.move(yaw=heading, wrist=wrist, grip=min(ctrl.robot.finger_range[1], width / 2 + JAW_MARGIN))
     servo.move(arm=arm)
     servo.descend(lift_at)
     servo.move(grip=0.0, blocked_ok=("grip",))
@@ -96,7 +100,7 @@ def pick(ctrl: Controller, name: str) -> None:
     state = read_state(world, physics, ctrl.facts)
     held = state.held == name if spec is not None else _prop_held(ctrl, name)
     if not held:
-        servo.move(grip=FINGER_RANGE[1] / 2, blocked_ok=("grip",))
+        servo.move(grip=ctrl.robot.finger_range[1] / 2, blocked_ok=("grip",))
         servo.move(lift=TRAVEL_LIFT - BASE_HEIGHT)
         raise PrimitiveError("slip", f"{name} is not between both jaws after the lift")
     servo.holding = name
@@ -138,7 +142,7 @@ def _jaw_axis(ctrl: Controller, name, pos, yaw, ex, spec, *, across: float) -> t
         options = [(across + k * math.pi / JAW_ANGLES, ex[0]) for k in range(JAW_ANGLES)]
     else:
         options = [(yaw, ex[0]), (yaw + math.pi / 2, ex[1])]
-    fitting = [(c, w) for c, w in options if w / 2 + JAW_MARGIN <= FINGER_RANGE[1]]
+    fitting = [(c, w) for c, w in options if w / 2 + JAW_MARGIN <= ctrl.robot.finger_range[1]]
     if ctrl.world.places[ctrl.at].ceiling_z is not None and fitting:
         # Under a shelf the hand comes in from the side: a leading finger would push the
         # object away, so the jaws straddle it across the approach.
@@ -146,14 +150,14 @@ def _jaw_axis(ctrl: Controller, name, pos, yaw, ex, spec, *, across: float) -> t
         fitting = [(c, w) for c, w in fitting if abs(math.remainder(c - across, math.pi)) <= square + 1e-6]
     if not fitting:
         raise PrimitiveError("unreachable", f"{name} is {min(ex[0], ex[1]):.2f} m wide; the jaws open to "
-                             f"{2 * FINGER_RANGE[1]:.2f} m")  # fmt: skip
+                             f"{2 * ctrl.robot.finger_range[1]:.2f} m")  # fmt: skip
     obstacles = _obstacles(ctrl, name, tips_z=pos[2] - ex[2] / 2)
     lying = ex[2] <= min(ex[0], ex[1])
 
     def score(option):
         axis, width = option
         d = np.array([math.cos(axis), math.sin(axis)])
-        reach = min(FINGER_RANGE[1], width / 2 + JAW_MARGIN) + FINGER_THICKNESS
+        reach = min(ctrl.robot.finger_range[1], width / 2 + JAW_MARGIN) + FINGER_THICKNESS
         clear = min((f(pos[:2] + sign * reach * d) for f in obstacles for sign in (1, -1)), default=1.0)
         skew = abs(math.remainder(axis - across, math.pi))
         # Room first, then (for a thing lying flat) the narrow side: a pencil across, not

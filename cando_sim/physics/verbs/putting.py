@@ -7,12 +7,13 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from cando_sim.physics import limits
 from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.layout import Region
 from cando_sim.physics.motion import DROP_INTO_MAX
 from cando_sim.physics.outlines import outline_of, rect_gap
 from cando_sim.physics.regions import region_of
-from cando_sim.physics.robot import ARM_OFFSET, ARM_RANGE, BASE_HEIGHT, FINGER_LENGTH, FINGER_RANGE
+from cando_sim.physics.robot import ARM_OFFSET, ARM_RANGE, BASE_HEIGHT, FINGER_LENGTH
 from cando_sim.physics.workspace import ARM_HALF, FINGER_THICKNESS, JAW_MARGIN, RIM_CLEARANCE, WRIST_LIMIT
 from cando_sim.physics.world import BIN_INSET, PROP_REGION_SHRINK, PROP_WALL
 from cando_sim.scene import label_of
@@ -78,6 +79,10 @@ def put(ctrl: Controller, name: str) -> None:
     hang = grip_site[2] - pos[2]  # the object's centre below the grip centre
     bottom_offset = (spec.extents[2] / 2) if spec is not None else 0.0
     support = place.release_z if place.release_z is not None else region.center[2]
+    # The robot's reach is judged where the thing is set down, not where this robot's hand,
+    # coming in from above, has to be.
+    height = spec.extents[2] if spec is not None else 0.03
+    limits.check_put(ctrl, name, support, support + height)
     lift_at = support + bottom_offset + RELEASE_HEIGHT + hang + FINGER_LENGTH / 2 - BASE_HEIGHT
     walls = _walls(ctrl, region)
     wide = max(fingers) > walls[0] if place.round else fingers[0] > walls[0] or fingers[1] > walls[1]
@@ -116,7 +121,7 @@ def put(ctrl: Controller, name: str) -> None:
     servo.wait(0.2)
     # Release from where the jaws are, not from a fixed opening.
     current = servo.pose().grip
-    servo.move(grip=min(FINGER_RANGE[1], current + RELEASE_OPENING), blocked_ok=("grip",))
+    servo.move(grip=min(ctrl.robot.finger_range[1], current + RELEASE_OPENING), blocked_ok=("grip",))
     servo.wait(0.3)
     # The fingertips rise past the top of what they let go before the arm draws back.
     placed_top = space.body_pose(body)[0][2] + (spec.extents[2] / 2 if spec is not None else 0.03)
