@@ -57,6 +57,7 @@ from tqdm import tqdm
 
 from cando_sim.catalog import load_scenes
 from cando_sim.physics.catalog import CatalogWarning
+from cando_sim.physics.profiles import DEFAULT_ROBOT, ROBOT_LIMIT_FAILURES
 from cando_sim.physics.runner import START_SETTLE_S, run_plan
 from cando_sim.physics.world import build_world
 from cando_sim.symbolic.engine import solve
@@ -149,11 +150,12 @@ def _maxrss_mb() -> float:
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # KiB on Linux
 
 
-def _run_one(job: tuple[str, int | None, str]) -> dict:
+def _run_one(job: tuple[str, int | None, str, str | None]) -> dict:
     """One scene's engine or reference plan in physics, as a row; never raises."""
-    scene_id, seed, plans = job
+    scene_id, seed, plans, robot = job
     scene = _SCENES[scene_id]
-    row = {"scene": scene_id, "seed": seed, "plans": plans, "category": scene.category.value, "aspect": scene.aspect,
+    row = {"scene": scene_id, "seed": seed, "plans": plans, "robot": robot or DEFAULT_ROBOT,
+           "category": scene.category.value, "aspect": scene.aspect,
            "tagged": "physics-divergence" in scene.tags, "plan": None, "failed_step": None,
            "symbolic_valid": None, "success": False, "failure": None, "detail": "", "divergence_step": None,
            "sim_time_s": None, "wall_time_s": None, "skipped": None, "error": None}  # fmt: skip
@@ -168,7 +170,7 @@ def _run_one(job: tuple[str, int | None, str]) -> dict:
             row["skipped"] = why
         else:
             row["plan"] = str(plan)
-            result = run_plan(scene, plan, seed=seed)
+            result = run_plan(scene, plan, seed=seed, robot=robot)
             p = result.physical
             row.update(symbolic_valid=result.symbolic.valid, success=p.success, failure=p.failure, detail=p.detail,
                        divergence_step=p.divergence_step, sim_time_s=round(p.sim_time_s, 3),
@@ -181,12 +183,13 @@ def _run_one(job: tuple[str, int | None, str]) -> dict:
     return row
 
 
-def sweep(pool, scene_ids: list[str], seed: int | None, plans: str = "engine") -> tuple[list[dict], float]:
+def sweep(pool, scene_ids: list[str], seed: int | None, plans: str = "engine",
+          robot: str | None = None) -> tuple[list[dict], float]:  # fmt: skip
     """Every scene's engine (or reference) plan in physics on the pool; rows in scene order and the wall time."""
     order = {sid: k for k, sid in enumerate(scene_ids)}
     rows = []
     start = time.perf_counter()
-    jobs = [(sid, seed, plans) for sid in scene_ids]
+    jobs = [(sid, seed, plans, robot) for sid in scene_ids]
     with tqdm(total=len(jobs), desc=f"physics sweep, {plans} plans, seed {seed}", unit="scene") as bar:
         for row in pool.imap_unordered(_run_one, jobs, chunksize=CHUNK):
             rows.append(row)
@@ -212,8 +215,11 @@ def summarise(rows: list[dict]) -> str:
         sym = sum(bool(r["symbolic_valid"]) for r in ran)
         ok = sum(r["success"] for r in ran)
         pct = f"{100 * ok / len(ran):.1f}" if ran else "-"
-        table.append((cat, len(rs), len(ran), sym, ok, pct))
-    lines = [_table(table, ("category", "scenes", "ran", "symbolic valid", "physical success", "success %"))]
+        limited = sum(r["failure"] in ROBOT_LIMIT_FAILURES for r in ran)
+        aside = f"{100 * ok / (len(ran) - limited):.1f}" if len(ran) > limited else "-"
+        table.append((cat, len(rs), len(ran), sym, ok, pct, limited, aside))
+    lines = [_table(table, ("category", "scenes", "ran", "symbolic valid", "physical success", "success %",
+                            "robot limits", "success % (robot limits aside)"))]  # fmt: skip
     reasons = collections.Counter(r["failure"] for r in rows if r["skipped"] is None and not r["success"])
     lines.append("failures by reason: " + (", ".join(f"{k} {v}" for k, v in reasons.most_common()) or "none"))
     tagged = [r for r in rows if r.get("tagged") and r["skipped"] is None and r["error"] is None]
@@ -253,6 +259,7 @@ def main() -> None:
                     help="the plans the sweep runs: A* engine plans, human reference plans, or both")  # fmt: skip
     ap.add_argument("--baseline", metavar="REF", help="first run this benchmark at git revision REF, then compare")
     ap.add_argument("--sweep-only", action="store_true", help="the sweep alone: no stepping speed, no longest plan")
+    ap.add_argument("--robot", help="robot profile of the sweep: stretch3 (the default), ideal, or a profile file")
     args = ap.parse_args()
     if args.baseline:
         baseline = run_baseline(args)
@@ -345,14 +352,15 @@ def run_sweep(args, sset, seeds) -> tuple[dict, list[dict]]:
     with ctx.Pool(args.workers, initializer=_init_worker, initargs=(args.data, args.scenes)) as pool:
         for kind in kinds:
             for seed in seeds:
-                rows, wall = sweep(pool, ids, seed, kind)
+                rows, wall = sweep(pool, ids, seed, kind, args.robot)
                 walls[f"{kind} {seed}"] = wall
                 all_rows += rows
                 for row in rows:
                     rss[row["worker"]] = max(rss.get(row["worker"], 0.0), row["maxrss_mb"])
                 n = len(pool_scenes)
                 per_all = f", {wall * n / len(ids):.0f} s for {n} at this rate" if args.quick else ""
-                print(f"\nsweep, {kind} plans, seed {seed}: {len(ids)} scenes, {args.workers} workers: {wall:.1f} s "
+                print(f"\nsweep, {kind} plans, seed {seed}, robot {args.robot or DEFAULT_ROBOT}: {len(ids)} scenes, "
+                      f"{args.workers} workers: {wall:.1f} s "
                       f"wall{per_all} (target < {TARGET_SWEEP_S:.0f} s for the 400 release scenes)")  # fmt: skip
                 print(summarise(rows))
     print("\npeak memory per worker: " + ", ".join(f"{mb:.0f} MB" for mb in sorted(rss.values()))
@@ -363,6 +371,7 @@ def run_sweep(args, sset, seeds) -> tuple[dict, list[dict]]:
             **getattr(args, "speed", {}),
             "sweep_wall_s": {str(k): round(v, 1) for k, v in walls.items()},
             "workers": args.workers,
+            "robot": args.robot or DEFAULT_ROBOT,
             "peak_rss_mb": sorted(rss.values()),
             "results": all_rows,
         }

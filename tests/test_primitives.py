@@ -34,8 +34,8 @@ def _scene(obj: str, where: str = "table", *, flags=()) -> Scene:
     )
 
 
-def _controller(scene: Scene) -> Controller:
-    world = build_world(scene, seed=0)
+def _controller(scene: Scene, robot: str | None = None) -> Controller:
+    world = build_world(scene, seed=0, robot=robot)
     ctrl = Controller(world, world.physics())
     ctrl.wait(START_SETTLE_S)
     return ctrl
@@ -168,7 +168,8 @@ def spill():
 def fern():
     """pour of a watering can over a potted fern."""
     scene = next(s for s in _builtin() if s.id == "builtin/water_the_fern")
-    ctrl = _controller(scene)
+    # The can stands on a 1.2 m shelf, above Stretch 3's reach: the pour itself is tested here.
+    ctrl = _controller(scene, robot="ideal")
     out = {"ctrl": ctrl, "refused": {}}
     refused = out["refused"]
     ctrl.go("back door shelf")

@@ -11,9 +11,10 @@ meet it, never at this hand's approach:
   0.30 m > stretch3 gripper aperture 0.13 m". Its narrowest extent, because a real hand
   with a turning wrist takes a thing by its thinnest side (a plate by its rim, a book by
   its spine), or by its handle where the catalogue gives it one (:data:`HANDLE_GRIP_M`: a
-  watering can, a pan); a thing of a deformable material (cloth, plush, foam)
-  is pinched by a fold whatever its size, and a prop by its rim, so neither is ever too
-  wide;
+  watering can); a thing of a deformable material (cloth, plush, foam) is pinched by a
+  fold whatever its size, and a vessel (a catalogue ``prop``: a bowl, a kettle, a pot, a
+  basket, whether a scene makes it a place or an object) is taken by its rim or handle, so
+  none of those is ever too wide;
 * ``out_of_reach``: the thing, where it is grasped or set down, reaches into ``hand_height_m``
   by less than :data:`GRASP_OVERLAP_M` from above (a hand holds a bottle anywhere along its
   height, so its lowest part must be within reach), or lies wholly below it:
@@ -102,7 +103,9 @@ def check_pick(ctrl: Controller, name: str, spec, bottom: float, top: float) -> 
     if profile.payload_kg is not None and (load := _load(ctrl, name)) > profile.payload_kg:
         found.append(("too_heavy", f"{label_of(name)} {load:.1f} kg > {profile.name} payload "
                                    f"{profile.payload_kg:.1f} kg"))  # fmt: skip
-    if spec is not None and not spec.material.deformable:
+    # A vessel (a catalogue prop: a bowl, a kettle, a basket) is taken by its rim or handle,
+    # whether the scene makes it a place or an object; cloth is pinched by a fold.
+    if spec is not None and not spec.material.deformable and spec.kind != "prop":
         handle = spec.attributes.get("handle") or float(spec.attributes.get("handle_length_m", 0.0)) > 0
         width = HANDLE_GRIP_M if handle else float(min(spec.extents))
         if width > profile.gripper_aperture_m + 1e-9:

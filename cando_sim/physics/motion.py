@@ -17,7 +17,7 @@ from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.judge import AT_REST_SPEED, AT_REST_SPIN
 from cando_sim.physics.mj import PhysicsError, mujoco
 from cando_sim.physics.regions import region_of
-from cando_sim.physics.robot import ROBOT_CONTYPE, Robot, RobotPose
+from cando_sim.physics.robot import LIFT_KP, ROBOT_CONTYPE, Robot, RobotPose
 from cando_sim.scene import label_of
 
 __all__ = ["Servo", "DESCENT_SHORTFALL", "FLAT_HEIGHT"]
@@ -34,6 +34,8 @@ FLAT_CARRY_SCALE = 0.2
 CARRY_LIGHT_KG = 0.6
 #: A joint has arrived when within this of its target (metres or radians).
 ARRIVED = {"x": 0.008, "y": 0.008, "yaw": 0.005, "lift": 0.01, "arm": 0.01, "wrist": 0.03, "pitch": 0.05, "grip": 0.004}
+#: A contact holds a carried thing up when its normal's upward part is at least this (45°).
+SUPPORT_NORMAL_Z = 0.7
 #: Extra time allowed for a motion to converge after its ramp ends, seconds.
 SETTLE_TIMEOUT_S = 2.0
 #: Physics steps between control updates and checks (20 ms at the 2 ms timestep): smooth
@@ -67,6 +69,7 @@ class Servo:
         self.robot: Robot = world.robot
         self.observer = observer
         self.holding: str | None = None
+        self._lift_ff = 0.0  # the feed-forward on the lift command now, metres (see _feed_forward)
         self.buckled: set[str] = set()
         self.sim_time = 0.0
         self._owner_cache: dict[int, str] | None = None
@@ -185,6 +188,8 @@ class Servo:
         """
         ctrl = self.physics.data.ctrl
         start = {k: float(ctrl[self._act[k]]) for k in targets}
+        if "lift" in start:
+            start["lift"] -= self._lift_ff  # the ramp runs on the target; the feed-forward rides on it
         # A smooth (cosine) ramp, within SPEED and ACCEL: it starts and stops without a jerk
         # that would shake a grasped object loose.
         gentle = self._carry_scale()
@@ -196,12 +201,16 @@ class Servo:
             f = 0.5 - 0.5 * math.cos(math.pi * min(1.0, (i + chunk) / steps))
             for k, v in targets.items():
                 ctrl[self._act[k]] = start[k] + f * (v - start[k])
+            if "lift" in targets:
+                self._lift_ff = 0.0  # the line above wrote the bare target
+            self._feed_forward()
             self.step(chunk)
         waited = 0.0
         while waited < SETTLE_TIMEOUT_S:
             pose = self.pose()
             if all(abs(getattr(pose, k) - v) <= ARRIVED[k] for k, v in targets.items() if k not in blocked_ok):
                 return
+            self._feed_forward()
             self.step(chunk)
             waited += chunk * dt
         if any(k != "grip" for k in targets):
@@ -222,6 +231,32 @@ class Servo:
         by_speed = math.pi / 2 * distance / SPEED[joint]
         by_accel = math.pi * math.sqrt(distance / (2 * ACCEL[joint] * gentle))
         return max(by_speed, by_accel)
+
+    def _feed_forward(self) -> None:
+        """The lift's controller carries the weight hanging in the jaws (gravity feed-forward,
+        as a real lift's load-sensing controller does): a position servo alone sags by
+        m g / kp under a heavy thing. A load resting on something else weighs nothing."""
+        ff = 0.0
+        held = self.holding
+        if held is not None:
+            body = self.world.objects[held] if held in self.world.objects else self.world.places[held].body
+            b = self.physics.bind(body)
+            if not self._supported(int(b.element_id)):
+                ff = float(b.mass) * -float(self._m.opt.gravity[2]) / LIFT_KP
+        lift = self._act["lift"]
+        self.physics.data.ctrl[lift] += ff - self._lift_ff
+        self._lift_ff = ff
+
+    def _supported(self, body_id: int) -> bool:
+        """Whether a body rests on something that is not the robot: a contact from below (its
+        normal within 45° of up). A wall it rubs against carries none of its weight."""
+        m, d = self._m, self._d
+        for c in d.contact[: d.ncon]:
+            up = c.frame[2]  # the normal's z, from geom1 towards geom2
+            for a, b, sign in ((c.geom1, c.geom2, -1.0), (c.geom2, c.geom1, 1.0)):
+                if m.geom_bodyid[a] == body_id and m.geom_contype[b] != ROBOT_CONTYPE and sign * up >= SUPPORT_NORMAL_Z:
+                    return True
+        return False
 
     def _carry_scale(self) -> float:
         """Acceleration scale while carrying: heavy things are moved gently (1 when light or empty)."""

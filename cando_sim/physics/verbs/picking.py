@@ -95,11 +95,13 @@ def pick(ctrl: Controller, name: str) -> None:
         out = max(lift_at + LIFT_OFF, space.hover(lift_at, clear_z=tallest, below=below))
     except PrimitiveError:
         out = lift_at + LIFT_OFF
+    servo.holding = name  # the lift carries it from here: its weight is fed forward, its ramps gentle
     servo.move(lift=space.below_ceiling(out))
     servo.wait(0.3)
     state = read_state(world, physics, ctrl.facts)
     held = state.held == name if spec is not None else _prop_held(ctrl, name)
     if not held:
+        servo.holding = None
         servo.move(grip=ctrl.robot.finger_range[1] / 2, blocked_ok=("grip",))
         servo.move(lift=TRAVEL_LIFT - BASE_HEIGHT)
         raise PrimitiveError("slip", f"{name} is not between both jaws after the lift")
