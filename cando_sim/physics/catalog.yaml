@@ -9,7 +9,9 @@
 # or its density alone would be wrong.
 #
 # Fixtures stand on the floor and z is the height of their top; wall-mounted ones set
-# attributes.mount_height_m (height of their bottom). Long things that lie down (bananas,
+# attributes.mount_height_m (height of their bottom). attributes.handle marks a thing a hand
+# takes by a narrow part (a handle, a stem): robot profiles measure its grasp there
+# (cando_sim/physics/limits.py). A material's `deformable` (cloth, plush, foam) is pinched. Long things that lie down (bananas,
 # pencils, umbrellas) are cylinders or capsules with `axis: x`.
 #
 # Sizes and colours are everyday ones. Where the Can-Do release's pictures fix a detail the
@@ -440,7 +442,7 @@ entries:
   tomato: {kind: object, shape: sphere, size: [0.07], rgba: [0.90, 0.15, 0.10], material: fruit, mass: 0.15, attributes: {edible: true}}
   cucumber: {kind: object, shape: capsule, axis: x, size: [0.045, 0.20], rgba: [0.20, 0.45, 0.15], material: fruit, mass: 0.3, attributes: {edible: true}}
   carrot: {kind: object, shape: capsule, axis: x, size: [0.035, 0.18], rgba: [0.95, 0.50, 0.10], material: fruit, mass: 0.07, attributes: {edible: true}}
-  broccoli: {kind: object, shape: ellipsoid, size: [0.15, 0.15, 0.18], rgba: [0.20, 0.55, 0.15], material: fruit, mass: 0.35, attributes: {edible: true}}
+  broccoli: {kind: object, shape: ellipsoid, size: [0.15, 0.15, 0.18], rgba: [0.20, 0.55, 0.15], material: fruit, mass: 0.35, attributes: {edible: true, handle: true}}  # held by its stem
   # Red cabbage, as in the release's photos.
   cabbage: {kind: object, shape: sphere, size: [0.18], rgba: [0.45, 0.20, 0.45], material: fruit, mass: 1.0, attributes: {edible: true}, aliases: [red cabbage, purple cabbage]}
   # Yellow, as in the release's photos; "red bell pepper" etc. recolour it.
