@@ -52,6 +52,11 @@ def _rounded(z: float) -> float:
     return round(float(z), 3)
 
 
+def _m(z: float, limit: float) -> str:
+    """A height in metres for a message: to the centimetre, or the millimetre where the limit looks the same."""
+    return f"{z:.2f} m" if f"{z:.2f}" != f"{limit:.2f}" else f"{z:.3f} m"
+
+
 def _mass(physics, body) -> float:
     return float(physics.bind(body).mass)
 
@@ -71,7 +76,8 @@ def _height(ctrl: Controller, bottom: float, top: float, what: str) -> str | Non
     name = ctrl.robot.profile.name
     bottom, top = _rounded(bottom), _rounded(top)
     if bottom + GRASP_OVERLAP_M > hi + 1e-9:
-        return f"{what} at {ctrl.at}: its lowest part is at {bottom:.2f} m; {name} reaches up to {hi:.2f} m"
+        grip = f", and a hand holds a thing by {GRASP_OVERLAP_M * 100:.0f} cm of it at least" if bottom <= hi else ""
+        return f"{what} at {ctrl.at}: its lowest part is at {bottom:.2f} m; {name} reaches up to {hi:.2f} m{grip}"
     if top < lo - 1e-9:
         return f"{what} at {ctrl.at}: its top is at {top:.2f} m; {name} reaches down to {lo:.2f} m"
     return None
@@ -136,5 +142,5 @@ def check_control(ctrl: Controller, entity: str, z: float) -> None:
     z = _rounded(z)
     if not lo - 1e-9 <= z <= hi + 1e-9:
         side = f"up to {hi:.2f} m" if z > hi else f"down to {lo:.2f} m"
-        _fail([("out_of_reach", f"the control of {label_of(entity)} at {ctrl.at} is at {z:.2f} m; "
+        _fail([("out_of_reach", f"the control of {label_of(entity)} at {ctrl.at} is at {_m(z, hi if z > hi else lo)}; "
                                 f"{ctrl.robot.profile.name} reaches {side}")])  # fmt: skip
