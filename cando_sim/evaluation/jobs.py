@@ -18,6 +18,7 @@ seeds the random baselines (see :func:`cando_sim.planners.takes_sweep_seed`).
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import functools
 import importlib.metadata
@@ -345,16 +346,11 @@ def _symbolic(scene: Scene, plan, fields: dict):
     return plan
 
 
-def _physics(job: Job, scene: Scene, plan, config: SweepConfig, fields: dict) -> None:
-    from cando_sim.evaluation.diagnostics import physical_progress
-    from cando_sim.physics.runner import run_plan
+@contextlib.contextmanager
+def _world(job: Job, scene: Scene, config: SweepConfig, fields: dict):
+    """The job's world (its seed and robot) and, with ``--video``, the recorder filming it (closed on exit)."""
     from cando_sim.physics.world import build_world
 
-    if plan is None:
-        fields.update(physical_success=False, physical_failure="no plan", physical_detail=fields["symbolic_reason"])
-        fields["goal_progress_physical"] = physical_progress(scene, None, None)
-        return
-    t0 = time.perf_counter()
     world = build_world(scene, seed=job.seed, robot=config.configuration(job).robot)
     recorder = None
     if config.video_dir is not None:
@@ -364,10 +360,23 @@ def _physics(job: Job, scene: Scene, plan, config: SweepConfig, fields: dict) ->
         recorder = VideoRecorder(world, path)
         fields["video"] = str(path)
     try:
-        result = run_plan(scene, plan, seed=job.seed, world=world, observer=recorder)
+        yield world, recorder
     finally:
         if recorder is not None:
             recorder.close()
+
+
+def _physics(job: Job, scene: Scene, plan, config: SweepConfig, fields: dict) -> None:
+    from cando_sim.evaluation.diagnostics import physical_progress
+    from cando_sim.physics.runner import run_plan
+
+    if plan is None:
+        fields.update(physical_success=False, physical_failure="no plan", physical_detail=fields["symbolic_reason"])
+        fields["goal_progress_physical"] = physical_progress(scene, None, None)
+        return
+    t0 = time.perf_counter()
+    with _world(job, scene, config, fields) as (world, recorder):
+        result = run_plan(scene, plan, seed=job.seed, world=world, observer=recorder)
     p = result.physical
     step = p.steps[p.divergence_step] if p.divergence_step is not None else None
     fields["goal_progress_physical"] = physical_progress(scene, plan, getattr(p, "final_contents", None))
@@ -392,23 +401,11 @@ def _closed_loop(job: Job, scene: Scene, planner, task, output, config: SweepCon
     """
     from cando_sim.closed_loop import run_closed_loop
     from cando_sim.evaluation.diagnostics import diagnose, model_cost, physical_progress
-    from cando_sim.physics.world import build_world
 
     t0 = time.perf_counter()
-    world = build_world(scene, seed=job.seed, robot=config.configuration(job).robot)
-    recorder = None
-    if config.video_dir is not None:
-        from cando_sim.render.video import VideoRecorder
-
-        path = Path(config.video_dir) / video_name(job, config)
-        recorder = VideoRecorder(world, path)
-        fields["video"] = str(path)
-    try:
+    with _world(job, scene, config, fields) as (world, recorder):
         loop = run_closed_loop(scene, planner, task, output, seed=job.seed, settings=config.closed_loop, world=world,
                                observer=recorder)  # fmt: skip
-    finally:
-        if recorder is not None:
-            recorder.close()
     record = loop.to_dict()
     fields["closed_loop"] = json.dumps(record, default=str, sort_keys=True)
     costs = [model_cost(a.meta) for a in loop.attempts]
