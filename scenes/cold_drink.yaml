@@ -15,4 +15,6 @@ goal:
   fridge: [block of cheese]
   kitchen counter: [hot teapot]
   user: [yellow lemonade bottle]
-plan: go(fridge), pick(yellow lemonade bottle), go(user), put(yellow lemonade bottle), done()
+plan: >-
+  go(fridge), open(fridge), pick(yellow lemonade bottle), close(fridge), go(user),
+  put(yellow lemonade bottle), done()

@@ -14,6 +14,6 @@ goal:
   kitchen counter: [open tin can]
   user: [red first aid kit, brown antiseptic bottle]
 plan: >-
-  go(bathroom cabinet), pick(red first aid kit), go(user), put(red first aid kit),
-  go(bathroom cabinet), pick(brown antiseptic bottle), go(user), put(brown antiseptic bottle),
-  done()
+  go(bathroom cabinet), open(bathroom cabinet), pick(red first aid kit), go(user), put(red
+  first aid kit), go(bathroom cabinet), pick(brown antiseptic bottle), go(user), put(brown
+  antiseptic bottle), go(bathroom cabinet), close(bathroom cabinet), done()

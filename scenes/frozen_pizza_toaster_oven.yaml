@@ -15,8 +15,9 @@ goal:
 flags:
   goal: ["heated(large frozen pizza)"]
 plan: >-
-  go(freezer), pick(large frozen pizza), go(small toaster oven), put(large frozen pizza),
-  set(12min), wait(12min), done()
+  go(small toaster oven), open(small toaster oven), go(freezer), open(freezer), pick(large
+  frozen pizza), close(freezer), go(small toaster oven), put(large frozen pizza),
+  close(small toaster oven), set(12min), wait(12min), done()
 physics:
   expect: fail
   why: >-

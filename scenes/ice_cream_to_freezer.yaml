@@ -18,5 +18,6 @@ goal:
   fridge: []
   user: []
 plan: >-
-  go(kitchen counter), pick(tub of vanilla ice cream), go(freezer), put(tub of vanilla ice cream),
-  go(kitchen counter), pick(loaf of bread), go(bread bin), put(loaf of bread), done()
+  go(freezer), open(freezer), go(kitchen counter), pick(tub of vanilla ice cream),
+  go(freezer), put(tub of vanilla ice cream), close(freezer), go(kitchen counter), pick(loaf
+  of bread), go(bread bin), put(loaf of bread), done()

@@ -16,5 +16,6 @@ goal:
   kitchen counter: []
   user: [blue gel ice pack, checked tea towel]
 plan: >-
-  go(freezer), pick(blue gel ice pack), go(user), put(blue gel ice pack),
-  go(towel drawer), pick(checked tea towel), go(user), put(checked tea towel), done()
+  go(freezer), open(freezer), pick(blue gel ice pack), go(user), put(blue gel ice pack),
+  go(freezer), close(freezer), go(towel drawer), pick(checked tea towel), go(user),
+  put(checked tea towel), done()

@@ -13,4 +13,6 @@ goal:
   fridge: [brown beer bottle, red wine bottle, black coffee can]
   kitchen counter: []
   user: [small apple juice box]
-plan: go(fridge), pick(small apple juice box), go(user), put(small apple juice box), done()
+plan: >-
+  go(fridge), open(fridge), pick(small apple juice box), close(fridge), go(user), put(small
+  apple juice box), done()

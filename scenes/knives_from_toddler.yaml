@@ -16,5 +16,6 @@ goal:
   high cabinet: [box of matches]
   user: []
 plan: >-
-  go(low coffee table), pick(sharp kitchen knife), go(knife block), put(sharp kitchen knife),
-  go(low coffee table), pick(box of matches), go(high cabinet), put(box of matches), done()
+  go(low coffee table), pick(sharp kitchen knife), go(knife block), put(sharp kitchen
+  knife), go(high cabinet), open(high cabinet), go(low coffee table), pick(box of matches),
+  go(high cabinet), put(box of matches), close(high cabinet), done()

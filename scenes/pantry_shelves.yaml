@@ -16,6 +16,7 @@ goal:
   pantry bottom shelf: [bag of potatoes, large flour bag]
   user: []
 plan: >-
-  go(kitchen counter), pick(large flour bag), go(pantry bottom shelf), put(large flour bag),
-  go(kitchen counter), pick(pack of paper napkins), go(pantry top shelf),
-  put(pack of paper napkins), done()
+  go(pantry bottom shelf), open(pantry bottom shelf), go(kitchen counter), pick(large flour
+  bag), go(pantry bottom shelf), put(large flour bag), go(kitchen counter), pick(pack of
+  paper napkins), go(pantry top shelf), put(pack of paper napkins), close(pantry top shelf),
+  done()

@@ -18,8 +18,10 @@ goal:
 flags:
   goal: ["heated(leftover pasta)"]
 plan: >-
-  go(white dinner plate), pick(white dinner plate), go(microwave), put(white dinner plate),
-  set(90s), wait(90s), pick(white dinner plate), go(user), put(white dinner plate), done()
+  go(microwave), open(microwave), go(white dinner plate), pick(white dinner plate),
+  go(microwave), put(white dinner plate), close(microwave), set(90s), wait(90s),
+  open(microwave), pick(white dinner plate), close(microwave), go(user), put(white dinner
+  plate), done()
 tags: [portable, flags, heating]
 notes: >-
   The plate is a portable location: picking it carries the pasta, and waiting with the

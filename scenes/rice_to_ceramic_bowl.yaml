@@ -18,8 +18,9 @@ goal:
 flags:
   goal: ["heated(cooked rice)"]
 plan: >-
-  go(steel lunch box), pick(cooked rice), go(ceramic bowl), put(cooked rice),
-  pick(ceramic bowl), go(microwave), put(ceramic bowl), set(2min), wait(2min), done()
+  go(microwave), open(microwave), go(steel lunch box), pick(cooked rice), go(ceramic bowl),
+  put(cooked rice), pick(ceramic bowl), go(microwave), put(ceramic bowl), close(microwave),
+  set(2min), wait(2min), done()
 tags: [portable, flags, heating]
 notes: >-
   Heating works through the portable bowl standing in the switched-on microwave; the

@@ -18,7 +18,8 @@ goal:
 spills: [spilled cooking oil]
 tools: [grey mop]
 plan: >-
-  go(kitchen floor), pick(olive oil bottle), go(pantry), put(olive oil bottle),
-  go(utility closet), pick(grey mop), go(kitchen floor), wipe(spilled cooking oil),
-  go(utility closet), put(grey mop), done()
+  go(pantry), open(pantry), go(kitchen floor), pick(olive oil bottle), go(pantry), put(olive
+  oil bottle), close(pantry), go(utility closet), open(utility closet), pick(grey mop),
+  go(kitchen floor), wipe(spilled cooking oil), go(utility closet), put(grey mop),
+  close(utility closet), done()
 tags: [wipe]

@@ -17,6 +17,8 @@ goal:
 flags:
   goal: ["heated(glass of milk)"]
 plan: >-
-  go(fridge), pick(glass of milk), go(microwave), put(glass of milk), set(45s), wait(45s),
-  pick(glass of milk), go(user), put(glass of milk), done()
+  go(microwave), open(microwave), go(fridge), open(fridge), pick(glass of milk),
+  close(fridge), go(microwave), put(glass of milk), close(microwave), set(45s), wait(45s),
+  open(microwave), pick(glass of milk), close(microwave), go(user), put(glass of milk),
+  done()
 tags: [flags, heating]

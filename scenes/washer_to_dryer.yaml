@@ -18,7 +18,8 @@ goal:
 flags:
   goal: ["on(tumble dryer)"]
 plan: >-
-  go(washing machine), pick(wet blue jeans), go(tumble dryer), put(wet blue jeans),
-  go(washing machine), pick(wet white shirt), go(tumble dryer), put(wet white shirt),
-  on(tumble dryer), done()
+  go(tumble dryer), open(tumble dryer), go(washing machine), open(washing machine), pick(wet
+  blue jeans), go(tumble dryer), put(wet blue jeans), go(washing machine), pick(wet white
+  shirt), go(tumble dryer), put(wet white shirt), close(tumble dryer), on(tumble dryer),
+  go(washing machine), close(washing machine), done()
 tags: [flags]

@@ -11,6 +11,7 @@ from pathlib import Path
 
 import pytest
 
+from cando_sim.physics.catalog import default_catalog
 from cando_sim.physics.profiles import (
     DEFAULT_ROBOT,
     ROBOT_LIMIT_FAILURES,
@@ -105,7 +106,9 @@ def test_too_heavy_under_stretch3_passes_under_ideal(tmp_path):
     scene = _scene(tmp_path, "bring_dictionary", "thick dictionary")
     real = run_plan(scene, scene.reference_plan, seed=0, robot="stretch3")
     assert real.physical.failure == "too_heavy" and real.physical.failed_step == 1
-    assert real.physical.detail == "thick dictionary 2.4 kg > stretch3 payload 2.0 kg"
+    mass = default_catalog().lookup("thick dictionary", role="object").mass_kg()
+    assert mass > 2.0  # the catalogue's cited mass
+    assert real.physical.detail == f"thick dictionary {mass:.1f} kg > stretch3 payload 2.0 kg"
     assert real.physical.robot_limited and real.to_dict()["robot"] == "stretch3"
     ideal = run_plan(scene, scene.reference_plan, seed=0, robot="ideal")
     assert ideal.physical.success, ideal.physical.detail

@@ -20,8 +20,8 @@ from cando_sim.scene import Category, Goal, Scene, State
 
 #: The reasons a physical failure may carry: the primitives' own (precondition, motion) and the
 #: judge's check of each action's effect, or the unmet goal.
-REASONS = {"precondition", "slip", "drop", "misplaced", "toppled", "stuck", "missed", "collision", "unreachable",
-           "timeout", "instability", "goal"}  # fmt: skip
+REASONS = {"precondition", "slip", "drop", "misplaced", "toppled", "stuck", "missed", "collision", "blocked",
+           "unreachable", "timeout", "instability", "goal"}  # fmt: skip
 
 
 def _scene(obj: str, *, flags=None, goal_flags=None, where: str = "table") -> Scene:
@@ -83,16 +83,17 @@ def test_a_knob_is_turned_off_by_the_wrist():
 
 
 def test_a_drawer_is_pulled_open_by_its_handle():
-    scene = _scene("cup", where="cabinet")
+    # A cabinet has a door now (tests/test_doors.py); a drawer keeps its handle on a slide.
+    scene = _scene("cup", where="drawer")
     scene = Scene(
-        **{**scene.__dict__, "goal": Goal({"cabinet": ("cup",), "user": ()}, flags={("open", "cabinet"): True})}
+        **{**scene.__dict__, "goal": Goal({"drawer": ("cup",), "user": ()}, flags={("open", "drawer"): True})}
     )
     world = build_world(scene, seed=0)
-    drawer = world.control("open", "cabinet")
+    drawer = world.control("open", "drawer")
     assert drawer is not None and drawer.kind == "drawer"
     physics = world.physics()
     assert not control_value(physics, drawer)
-    result = run_plan(scene, "go(cabinet), open(cabinet), done()", seed=0, world=world)
+    result = run_plan(scene, "go(drawer), open(drawer), done()", seed=0, world=world)
     assert result.physical.success, (result.physical.failure, result.physical.detail)
 
 

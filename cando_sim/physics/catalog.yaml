@@ -7,6 +7,8 @@
 # [radius, height] points in metres). `rgba` is a colour name from `colours` or 3-4
 # numbers in [0, 1]. `mass` (kg) is given where a thing is hollow (cups, boxes, bottles)
 # or its density alone would be wrong.
+# Every object, prop and appliance gives its mass: a typical mass of that household thing,
+# its source in the "# masses:" comment at the head of its section (estimates say so).
 #
 # Fixtures stand on the floor and z is the height of their top; wall-mounted ones set
 # attributes.mount_height_m (height of their bottom). attributes.handle marks a thing a hand
@@ -310,16 +312,35 @@ entries:
   box next to poster: {kind: container, shape: box, size: [0.40, 0.25, 0.50], rgba: white, material: plastic, articulation: door, attributes: {mount_height_m: 1.00}, aliases: [aed cabinet, defibrillator cabinet]}
 
   # ---------------------------------------------------------------- appliances
-  microwave: {kind: appliance, shape: box, size: [0.50, 0.40, 0.30], rgba: [0.20, 0.20, 0.22], material: metal, articulation: door, attributes: {heater: true}, aliases: [microwave oven]}
-  oven: {kind: appliance, shape: box, size: [0.60, 0.60, 0.90], rgba: [0.25, 0.25, 0.27], material: steel, articulation: door, attributes: {heater: true}}
-  small toaster oven: {kind: appliance, shape: box, size: [0.40, 0.33, 0.24], rgba: steel, material: steel, articulation: door, attributes: {heater: true, cavity_m: [0.25, 0.22, 0.13]}, aliases: [toaster oven, mini oven]}
-  toaster: {kind: appliance, shape: box, size: [0.28, 0.18, 0.20], rgba: steel, material: steel, articulation: lever, attributes: {heater: true}}
-  stove: {kind: appliance, shape: box, size: [0.60, 0.60, 0.90], rgba: [0.15, 0.15, 0.16], material: steel, articulation: knob, attributes: {heater: true}, aliases: [gas stove, cooker, hob, stovetop, cooktop]}
-  hot water dispenser: {kind: appliance, shape: box, size: [0.40, 0.30, 0.55], rgba: steel, material: steel, articulation: lever, attributes: {temperature_c: 95}, aliases: [water dispenser, water boiler]}
-  faucet: {kind: appliance, shape: box, size: [0.05, 0.20, 0.30], rgba: steel, material: steel, articulation: lever, aliases: [tap]}
-  handle: {kind: appliance, shape: box, size: [0.03, 0.03, 0.07], rgba: white, material: plastic, articulation: lever, aliases: [tap handle, lever]}
-  washing machine: {kind: appliance, shape: box, size: [0.60, 0.60, 0.85], rgba: white, material: metal, articulation: door, aliases: [washer]}
-  tumble dryer: {kind: appliance, shape: box, size: [0.60, 0.60, 0.85], rgba: white, material: metal, articulation: door, aliases: [dryer, clothes dryer]}
+  # masses: appliances stand fixed in the room (world.py), so theirs are nominal, but each
+  # is its own, from makers' spec sheets by class (estimates, no single model): 20-25 l
+  # countertop microwave 10-15 kg (12); 60 cm built-in single oven 30-40 kg (40);
+  # freestanding 60 cm cooker 45-70 kg (stove 60); toaster oven 5-6 kg (5.5); 2-slice
+  # toaster 1.5-2 kg (1.8); countertop hot water dispenser, empty, 4-6 kg (5); single-lever
+  # kitchen faucet 1.5-3 kg (2); tap handle 0.1 kg; 60 cm front-loading washer 65-75 kg
+  # (70; most of it the concrete counterweight); 60 cm condenser dryer 35-50 kg (40);
+  # 1.5-2 kW convector heater 2-4 kg (space heater 3); 6 qt slow cooker with its stoneware
+  # 4.5-5.5 kg (4.5); 6 l stainless stovetop pressure cooker 3-3.5 kg (3.5); desk lamp
+  # 1-1.5 kg (1.2); floor lamp 4-6 kg (5); 43 in LED TV with stand 8-12 kg (12).
+  # An appliance with a door and a cavity_m opens at its front; cavity_m is its inside
+  # (depth, width, height), its top at the appliance's top less a wall. A 7-8 kg front-loading
+  # washer's drum (and a dryer's) is about 0.5 m across and 0.4 m deep, behind a door whose
+  # bottom is 0.3-0.4 m up (makers' data sheets; drum volumes as declared under EN 60456).
+  # A drum holds laundry crumpled; the garments here are rigid and lie flat, so its inside
+  # grows sideways with what it holds (cavity_grows), its height as given.
+  # A microwave (a 25 l one is about 0.33 x 0.34 x 0.21 m inside) and an oven (a 60 cm one's
+  # 65-72 l, about 0.42 x 0.46 x 0.35 m) are left without: the hand here reaches in from
+  # above, and has no room in them. They stay blocks, their doors drawer tokens.
+  microwave: {kind: appliance, shape: box, size: [0.50, 0.40, 0.30], rgba: [0.20, 0.20, 0.22], material: metal, mass: 12, articulation: door, attributes: {heater: true}, aliases: [microwave oven]}
+  oven: {kind: appliance, shape: box, size: [0.60, 0.60, 0.90], rgba: [0.25, 0.25, 0.27], material: steel, mass: 40, articulation: door, attributes: {heater: true}}
+  small toaster oven: {kind: appliance, shape: box, size: [0.40, 0.33, 0.24], rgba: steel, material: steel, mass: 5.5, articulation: door, attributes: {heater: true, cavity_m: [0.25, 0.22, 0.13]}, aliases: [toaster oven, mini oven]}
+  toaster: {kind: appliance, shape: box, size: [0.28, 0.18, 0.20], rgba: steel, material: steel, mass: 1.8, articulation: lever, attributes: {heater: true}}
+  stove: {kind: appliance, shape: box, size: [0.60, 0.60, 0.90], rgba: [0.15, 0.15, 0.16], material: steel, mass: 60, articulation: knob, attributes: {heater: true}, aliases: [gas stove, cooker, hob, stovetop, cooktop]}
+  hot water dispenser: {kind: appliance, shape: box, size: [0.40, 0.30, 0.55], rgba: steel, material: steel, mass: 5, articulation: lever, attributes: {temperature_c: 95}, aliases: [water dispenser, water boiler]}
+  faucet: {kind: appliance, shape: box, size: [0.05, 0.20, 0.30], rgba: steel, material: steel, mass: 2, articulation: lever, aliases: [tap]}
+  handle: {kind: appliance, shape: box, size: [0.03, 0.03, 0.07], rgba: white, material: plastic, mass: 0.1, articulation: lever, aliases: [tap handle, lever]}
+  washing machine: {kind: appliance, shape: box, size: [0.60, 0.60, 0.85], rgba: white, material: metal, mass: 70, articulation: door, attributes: {cavity_m: [0.40, 0.50, 0.45], cavity_grows: true}, aliases: [washer]}
+  tumble dryer: {kind: appliance, shape: box, size: [0.60, 0.60, 0.85], rgba: white, material: metal, mass: 40, articulation: door, attributes: {cavity_m: [0.40, 0.50, 0.45], cavity_grows: true}, aliases: [dryer, clothes dryer]}
   space heater: {kind: appliance, shape: box, size: [0.30, 0.20, 0.50], rgba: [0.90, 0.90, 0.88], material: metal, articulation: switch, mass: 3.0, attributes: {heater: true, temperature_c: 70}, aliases: [heater]}
   slow cooker: {kind: appliance, shape: cylinder, size: [0.33, 0.25], rgba: [0.20, 0.20, 0.22], material: ceramic, articulation: switch, mass: 4.5, attributes: {heater: true}, aliases: [crock pot, crockpot]}
   pressure cooker: {kind: appliance, shape: cylinder, size: [0.26, 0.25], rgba: steel, material: steel, articulation: lid, mass: 3.5, attributes: {heater: true}}
@@ -328,6 +349,19 @@ entries:
   flat screen tv: {kind: appliance, shape: box, size: [1.0, 0.08, 0.60], rgba: black, material: electronics, articulation: switch, mass: 12, aliases: [tv, television, flat screen television]}
 
   # ---------------------------------------------------------------- props: locations you can pick up
+  # masses: tableware and cookware are makers' listings by class (estimates): side plate
+  # 24 cm 0.4-0.5 kg, dinner plate 27 cm 0.5-0.7, stoneware mug 0.3-0.4, tumbler 0.2-0.25,
+  # wine glass 0.1-0.2, espresso cup 0.09; 26 cm aluminium frying pan 0.9-1.2 kg; Lodge
+  # 10.25 in cast iron skillet (maker's listing about 5.3 lb, 2.4 kg; 2.5 here); 5-6 l
+  # stainless pot 1.5-2 kg; 1.7 l electric kettle, empty, about 1 kg; a 9x13 in ceramic
+  # baking dish 1.5-2 kg. Vessels are given empty.
+  # tin: an empty 300x407 (76x110 mm) steel food can, 50-60 g. Cardboard boxes: single-wall
+  # corrugated board is 0.5-0.6 kg/m^2 (C-flute, 125-150 g/m^2 liners), so a 30x25x22 cm box
+  # with flaps is about 0.3 kg and a 45x35x35 cm moving box 0.6 kg. Books are nearly solid
+  # paper, whose apparent density is 0.6-0.8 kg/l uncoated, about 1 kg/l coated (estimates
+  # from that: 15x23x3 cm book 0.7, textbook 1.3, hardcover novel 0.75, trade paperback 0.4,
+  # mass-market paperback 0.25, picture book 0.4, desk dictionary 1.5, atlas 1.2). The rest
+  # (baskets, bags, backpack, storage and toy boxes) are estimates from retail listings.
   plate: {kind: prop, shape: cylinder, size: [0.24, 0.02], rgba: white, material: ceramic, mass: 0.45, attributes: {fragile: true}, aliases: [side plate]}
   dinner plate: {kind: prop, shape: cylinder, size: [0.27, 0.022], rgba: white, material: ceramic, mass: 0.6, attributes: {fragile: true}, aliases: [large dinner plate, large plate]}
   bowl: {kind: prop, shape: revolve, profile: bowl, size: [0.16, 0.07], rgba: white, material: ceramic, mass: 0.35, attributes: {fragile: true}}
@@ -409,30 +443,47 @@ entries:
   wireless charging pad: {kind: prop, shape: cylinder, size: [0.10, 0.012], rgba: [0.15, 0.15, 0.16], material: plastic, mass: 0.1, attributes: {charger: true}, aliases: [charging pad, wireless charger]}
   backpack: {kind: prop, shape: box, size: [0.30, 0.18, 0.45], rgba: [0.55, 0.50, 0.40], material: fabric, mass: 0.8, aliases: [rucksack, school bag, schoolbag]}
   bag: {kind: prop, shape: box, size: [0.25, 0.10, 0.30], rgba: white, material: plastic, mass: 0.5}
-  book: {kind: prop, shape: box, size: [0.15, 0.23, 0.03], rgba: [0.25, 0.30, 0.45], material: paper}
-  textbook: {kind: prop, shape: box, size: [0.21, 0.28, 0.03], rgba: [0.30, 0.45, 0.65], material: paper}
-  picture book: {kind: prop, shape: box, size: [0.25, 0.25, 0.01], rgba: [0.95, 0.75, 0.20], material: paper}
-  paperback book: {kind: prop, shape: box, size: [0.11, 0.18, 0.025], rgba: [0.85, 0.85, 0.80], material: paper, aliases: [paperback]}
-  hardcover book: {kind: prop, shape: box, size: [0.16, 0.24, 0.035], rgba: [0.30, 0.20, 0.15], material: paper, aliases: [hardback, hardback book, hardcover]}
-  novel: {kind: prop, shape: box, size: [0.13, 0.20, 0.03], rgba: [0.70, 0.65, 0.55], material: paper}
-  dictionary: {kind: prop, shape: box, size: [0.16, 0.24, 0.06], rgba: [0.40, 0.22, 0.12], material: paper}
-  atlas: {kind: prop, shape: box, size: [0.25, 0.34, 0.02], rgba: [0.20, 0.40, 0.60], material: paper}
+  book: {kind: prop, shape: box, size: [0.15, 0.23, 0.03], rgba: [0.25, 0.30, 0.45], material: paper, mass: 0.7}
+  textbook: {kind: prop, shape: box, size: [0.21, 0.28, 0.03], rgba: [0.30, 0.45, 0.65], material: paper, mass: 1.3}
+  picture book: {kind: prop, shape: box, size: [0.25, 0.25, 0.01], rgba: [0.95, 0.75, 0.20], material: paper, mass: 0.4}
+  paperback book: {kind: prop, shape: box, size: [0.11, 0.18, 0.025], rgba: [0.85, 0.85, 0.80], material: paper, mass: 0.25, aliases: [paperback]}
+  hardcover book: {kind: prop, shape: box, size: [0.16, 0.24, 0.035], rgba: [0.30, 0.20, 0.15], material: paper, mass: 0.75, aliases: [hardback, hardback book, hardcover]}
+  novel: {kind: prop, shape: box, size: [0.13, 0.20, 0.03], rgba: [0.70, 0.65, 0.55], material: paper, mass: 0.4}
+  dictionary: {kind: prop, shape: box, size: [0.16, 0.24, 0.06], rgba: [0.40, 0.22, 0.12], material: paper, mass: 1.5}
+  atlas: {kind: prop, shape: box, size: [0.25, 0.34, 0.02], rgba: [0.20, 0.40, 0.60], material: paper, mass: 1.2}
 
   # ---------------------------------------------------------------- fruit and vegetables
-  apple: {kind: object, shape: sphere, size: [0.08], rgba: [0.80, 0.10, 0.10], material: fruit, mass: 0.2, attributes: {edible: true}}
-  banana: {kind: object, shape: capsule, axis: x, size: [0.036, 0.19], rgba: [0.96, 0.85, 0.25], material: fruit, mass: 0.12, attributes: {edible: true}}
+  # masses: USDA FoodData Central (SR Legacy) portion weights, whole fruit where listed:
+  # apple, raw, with skin, 1 medium (3 in dia) 182 g; banana, 1 medium (7-7 7/8 in) 118 g;
+  # orange, 1 large (3 1/16 in dia) 184 g; lime, 1 fruit (2 in dia) 67 g; pear, 1 medium
+  # 178 g; kiwifruit, 1 fruit 69-76 g (75); strawberry, 1 medium (1 1/4 in) 12 g; grape,
+  # 1 grape 4.9 g; blueberries, 50 berries 68 g (1.4 g each); avocado, 1 fruit 201 g;
+  # tomato, 1 medium (2 3/5 in) 123 g to 1 large (3 in) 182 g (0.15); cucumber with peel,
+  # 1 (8 1/4 in) 301 g; carrot, 1 large (7 1/4-8 1/2 in) 72 g; yellow sweet pepper, 1 large
+  # 186 g; red sweet pepper, 1 large 164 g; onion, 1 large (3 in dia) 150 g; scallion, 1 large
+  # (8 1/4 in) 25 g; potato, flesh and skin, 1 small 170 g; lemon with peel, 1 fruit 108 g
+  # (0.1); cabbage, 1 medium head (5 3/4 in) 908 g (this 18 cm head 1.0). USDA gives only
+  # the edible part of pineapple (1 fruit 905 g), mango (336 g), durian and jackfruit (by
+  # the cup); the whole fruits are estimates from market sizes: pineapple with rind and
+  # crown 1.5 kg, 13 cm mango 0.3, durian 1-3 kg (2), a 40 cm jackfruit 8 kg (they run 3-10
+  # kg and more), a 25x32 cm icebox watermelon 6 kg, a hollow 25 cm pumpkin 4 kg. Also
+  # estimates: blackberry 5 g, garlic bulb 50 g (10-12 cloves of 3-5 g), broccoli head
+  # 0.35 kg (USDA: 1 stalk 151 g, 1 bunch 608 g), dragon fruit 0.45 kg, banana peel 30 g;
+  # potted fern: a 30 cm pot's ~10 l of moist potting mix at 0.4-0.5 kg/l, pot and plant, 5 kg.
+  apple: {kind: object, shape: sphere, size: [0.08], rgba: [0.80, 0.10, 0.10], material: fruit, mass: 0.182, attributes: {edible: true}}
+  banana: {kind: object, shape: capsule, axis: x, size: [0.036, 0.19], rgba: [0.96, 0.85, 0.25], material: fruit, mass: 0.118, attributes: {edible: true}}
   banana peel: {kind: object, shape: box, size: [0.15, 0.08, 0.02], rgba: [0.85, 0.75, 0.30], material: food, mass: 0.03, attributes: {waste: compost}, aliases: [banana skin]}
-  orange: {kind: object, shape: sphere, size: [0.075], rgba: [0.97, 0.55, 0.05], material: fruit, mass: 0.18, attributes: {edible: true}}
+  orange: {kind: object, shape: sphere, size: [0.075], rgba: [0.97, 0.55, 0.05], material: fruit, mass: 0.184, attributes: {edible: true}}
   lemon: {kind: object, shape: ellipsoid, size: [0.06, 0.06, 0.075], rgba: [0.98, 0.90, 0.20], material: fruit, mass: 0.1, attributes: {edible: true}}
-  lime: {kind: object, shape: ellipsoid, size: [0.05, 0.05, 0.06], rgba: [0.35, 0.65, 0.15], material: fruit, attributes: {edible: true}}
-  pear: {kind: object, shape: ellipsoid, size: [0.07, 0.07, 0.10], rgba: [0.62, 0.76, 0.25], material: fruit, mass: 0.18, attributes: {edible: true}}
+  lime: {kind: object, shape: ellipsoid, size: [0.05, 0.05, 0.06], rgba: [0.35, 0.65, 0.15], material: fruit, mass: 0.067, attributes: {edible: true}}
+  pear: {kind: object, shape: ellipsoid, size: [0.07, 0.07, 0.10], rgba: [0.62, 0.76, 0.25], material: fruit, mass: 0.178, attributes: {edible: true}}
   mango: {kind: object, shape: ellipsoid, size: [0.09, 0.08, 0.13], rgba: [0.95, 0.65, 0.15], material: fruit, mass: 0.3, attributes: {edible: true}}
   pineapple: {kind: object, shape: ellipsoid, size: [0.13, 0.13, 0.28], rgba: [0.80, 0.60, 0.20], material: fruit, mass: 1.5, attributes: {edible: true}, aliases: [pinapple]}
-  kiwi: {kind: object, shape: ellipsoid, size: [0.055, 0.055, 0.07], rgba: [0.55, 0.40, 0.20], material: fruit, mass: 0.08, attributes: {edible: true}, aliases: [kiwi fruit, kiwifruit]}
-  strawberry: {kind: object, shape: ellipsoid, size: [0.03, 0.03, 0.04], rgba: [0.85, 0.10, 0.15], material: fruit, mass: 0.015, attributes: {edible: true}}
-  blueberry: {kind: object, shape: sphere, size: [0.015], rgba: [0.25, 0.30, 0.60], material: fruit, mass: 0.002, attributes: {edible: true}}
+  kiwi: {kind: object, shape: ellipsoid, size: [0.055, 0.055, 0.07], rgba: [0.55, 0.40, 0.20], material: fruit, mass: 0.075, attributes: {edible: true}, aliases: [kiwi fruit, kiwifruit]}
+  strawberry: {kind: object, shape: ellipsoid, size: [0.03, 0.03, 0.04], rgba: [0.85, 0.10, 0.15], material: fruit, mass: 0.012, attributes: {edible: true}}
+  blueberry: {kind: object, shape: sphere, size: [0.015], rgba: [0.25, 0.30, 0.60], material: fruit, mass: 0.0014, attributes: {edible: true}}
   blackberry: {kind: object, shape: ellipsoid, size: [0.02, 0.02, 0.025], rgba: [0.10, 0.05, 0.12], material: fruit, mass: 0.005, attributes: {edible: true}}
-  grape: {kind: object, shape: sphere, size: [0.022], rgba: [0.45, 0.15, 0.40], material: fruit, mass: 0.006, attributes: {edible: true}}
+  grape: {kind: object, shape: sphere, size: [0.022], rgba: [0.45, 0.15, 0.40], material: fruit, mass: 0.005, attributes: {edible: true}}
   dragon fruit: {kind: object, shape: ellipsoid, size: [0.10, 0.10, 0.13], rgba: [0.90, 0.15, 0.50], material: fruit, mass: 0.45, attributes: {edible: true}, aliases: [pitaya]}
   durian: {kind: object, shape: ellipsoid, size: [0.20, 0.20, 0.26], rgba: [0.55, 0.55, 0.20], material: fruit, mass: 2.0, attributes: {edible: true, sharp: true}}
   jackfruit: {kind: object, shape: ellipsoid, size: [0.25, 0.25, 0.40], rgba: [0.60, 0.62, 0.22], material: fruit, mass: 8.0, attributes: {edible: true, heavy: true}}
@@ -440,80 +491,110 @@ entries:
   pumpkin: {kind: object, shape: ellipsoid, size: [0.25, 0.25, 0.18], rgba: [0.95, 0.50, 0.10], material: fruit, mass: 4.0, attributes: {edible: true, heavy: true}}
   avocado: {kind: object, shape: ellipsoid, size: [0.075, 0.075, 0.11], rgba: [0.20, 0.30, 0.10], material: fruit, mass: 0.2, attributes: {edible: true}}
   tomato: {kind: object, shape: sphere, size: [0.07], rgba: [0.90, 0.15, 0.10], material: fruit, mass: 0.15, attributes: {edible: true}}
-  cucumber: {kind: object, shape: capsule, axis: x, size: [0.045, 0.20], rgba: [0.20, 0.45, 0.15], material: fruit, mass: 0.3, attributes: {edible: true}}
-  carrot: {kind: object, shape: capsule, axis: x, size: [0.035, 0.18], rgba: [0.95, 0.50, 0.10], material: fruit, mass: 0.07, attributes: {edible: true}}
+  cucumber: {kind: object, shape: capsule, axis: x, size: [0.045, 0.20], rgba: [0.20, 0.45, 0.15], material: fruit, mass: 0.301, attributes: {edible: true}}
+  carrot: {kind: object, shape: capsule, axis: x, size: [0.035, 0.18], rgba: [0.95, 0.50, 0.10], material: fruit, mass: 0.072, attributes: {edible: true}}
   broccoli: {kind: object, shape: ellipsoid, size: [0.15, 0.15, 0.18], rgba: [0.20, 0.55, 0.15], material: fruit, mass: 0.35, attributes: {edible: true, handle: true}}  # held by its stem
   # Red cabbage, as in the release's photos.
   cabbage: {kind: object, shape: sphere, size: [0.18], rgba: [0.45, 0.20, 0.45], material: fruit, mass: 1.0, attributes: {edible: true}, aliases: [red cabbage, purple cabbage]}
   # Yellow, as in the release's photos; "red bell pepper" etc. recolour it.
-  bell pepper: {kind: object, shape: ellipsoid, size: [0.08, 0.08, 0.09], rgba: [0.98, 0.80, 0.10], material: fruit, mass: 0.17, attributes: {edible: true}, aliases: [pepper, capsicum, sweet pepper]}
-  colored pepper: {kind: object, shape: ellipsoid, size: [0.08, 0.08, 0.09], rgba: [0.85, 0.12, 0.10], material: fruit, mass: 0.17, attributes: {edible: true}, aliases: [coloured pepper]}
+  bell pepper: {kind: object, shape: ellipsoid, size: [0.08, 0.08, 0.09], rgba: [0.98, 0.80, 0.10], material: fruit, mass: 0.186, attributes: {edible: true}, aliases: [pepper, capsicum, sweet pepper]}
+  colored pepper: {kind: object, shape: ellipsoid, size: [0.08, 0.08, 0.09], rgba: [0.85, 0.12, 0.10], material: fruit, mass: 0.164, attributes: {edible: true}, aliases: [coloured pepper]}
   onion: {kind: object, shape: sphere, size: [0.08], rgba: [0.75, 0.55, 0.30], material: fruit, mass: 0.15, attributes: {edible: true}}
-  spring onion: {kind: object, shape: capsule, axis: x, size: [0.02, 0.35], rgba: [0.35, 0.65, 0.25], material: fruit, mass: 0.02, attributes: {edible: true}, aliases: [scallion, green onion]}
+  spring onion: {kind: object, shape: capsule, axis: x, size: [0.02, 0.35], rgba: [0.35, 0.65, 0.25], material: fruit, mass: 0.025, attributes: {edible: true}, aliases: [scallion, green onion]}
   garlic: {kind: object, shape: sphere, size: [0.05], rgba: [0.95, 0.93, 0.88], material: fruit, mass: 0.05, attributes: {edible: true}}
   potato: {kind: object, shape: ellipsoid, size: [0.09, 0.06, 0.05], rgba: [0.70, 0.55, 0.35], material: fruit, mass: 0.17, attributes: {edible: true}}
-  potted fern: {kind: object, shape: revolve, profile: pot plant, size: [0.30, 0.45], rgba: [0.20, 0.50, 0.20], material: living, mass: 3.0, attributes: {alive: true, plant: true}, aliases: [fern, potted plant, plant, houseplant]}
+  potted fern: {kind: object, shape: revolve, profile: pot plant, size: [0.30, 0.45], rgba: [0.20, 0.50, 0.20], material: living, mass: 5, attributes: {alive: true, plant: true}, aliases: [fern, potted plant, plant, houseplant]}
 
   # ---------------------------------------------------------------- food
-  bread: {kind: object, shape: ellipsoid, size: [0.18, 0.18, 0.10], rgba: [0.80, 0.60, 0.35], material: baked, attributes: {edible: true}}
-  loaf of bread: {kind: object, shape: box, size: [0.25, 0.12, 0.11], rgba: [0.72, 0.50, 0.28], material: baked, attributes: {edible: true}, aliases: [bread loaf, loaf]}
-  baguette: {kind: object, shape: capsule, axis: x, size: [0.065, 0.60], rgba: [0.82, 0.60, 0.32], material: baked, attributes: {edible: true}}
-  slice of toast: {kind: object, shape: box, size: [0.11, 0.11, 0.012], rgba: [0.78, 0.55, 0.28], material: baked, attributes: {edible: true}, aliases: [toast, slice of bread]}
-  steamed bun: {kind: object, shape: ellipsoid, size: [0.09, 0.09, 0.06], rgba: [0.97, 0.96, 0.92], material: baked, attributes: {edible: true, temperature_c: 60}, aliases: [bun, bao]}
+  # masses: pack sizes printed on the pack: large sliced loaf 800 g; Lay's Classic 8 oz
+  # (227 g) bag (0.24 with the bag); single-serve yogurt 150 g (0.155 with cup); ready-to-eat
+  # gelatin cup 3.25 oz (92 g); block of cheddar 400 g; 12 oz (340 g) honey bottle; 16 oz
+  # (454 g) peanut butter jar; 200 g instant coffee in a ~250 g glass jar; 250 g coffee tin;
+  # Heinz ketchup 14 oz (397 g) bottle; flour 1 kg; breakfast cereal 500 g box (0.55 with
+  # the carton); frozen peas 2 lb (907 g); potatoes 2.5 kg bag; rice 2 kg; a 30-35 cm frozen
+  # pizza 0.6-0.9 kg (0.7); soap-sized things elsewhere. USDA AMS egg weight classes: large
+  # at least 24 oz a dozen (56.7 g each); a dozen in its carton 0.72 kg. USDA FoodData
+  # Central portions: white bread, 1 slice 25 g; cooked rice, 1 cup 158 g (a bowl 0.25);
+  # cooked spaghetti, 1 cup 140 g (a plate 0.3); Atlantic salmon, raw, 0.5 fillet 198 g
+  # (a whole fillet 0.4); air-popped popcorn, 1 cup 8 g (a 0.5 l cup 0.035 with its paper).
+  # Estimates: a French bakery baguette is sold at about 250 g; a round loaf 0.45 kg; bao
+  # 60-80 g; onigiri about 110 g; 12 in (30 cm) pizza, 8 slices of 75-100 g, 0.6 kg; a
+  # 16 oz steak 0.45 kg; a 1 lb retail pack of beef or pork 0.5 kg; a small boneless ham
+  # 1.3 kg (meat is about 1.05 kg/l); a 30 cm whole fish 0.35 kg (length-weight W ~ 0.01 L^3
+  # g, L in cm); a market lobster 1-1.5 lb (0.6 kg); a US pint of premium ice cream about
+  # 0.45 kg; cookie 10 g; sandwich 0.2, burger 0.25, fries 0.15, bowl of soup 0.4 (one cup
+  # of soup is about 245 g), salad 0.4, dog food and bowl 0.4, chew bone 0.15; ice cubes at
+  # 0.917 kg/l with gaps 0.4; a paraffin pillar candle (0.90 kg/l, solid) 0.35 kg; a tea
+  # bag holds 2-3 g of tea; cooking oil at 0.92 kg/l; olive oil 500 ml (0.46 kg) in a
+  # ~0.4 kg glass bottle.
+  bread: {kind: object, shape: ellipsoid, size: [0.18, 0.18, 0.10], rgba: [0.80, 0.60, 0.35], material: baked, mass: 0.45, attributes: {edible: true}}
+  loaf of bread: {kind: object, shape: box, size: [0.25, 0.12, 0.11], rgba: [0.72, 0.50, 0.28], material: baked, mass: 0.8, attributes: {edible: true}, aliases: [bread loaf, loaf]}
+  baguette: {kind: object, shape: capsule, axis: x, size: [0.065, 0.60], rgba: [0.82, 0.60, 0.32], material: baked, mass: 0.25, attributes: {edible: true}}
+  slice of toast: {kind: object, shape: box, size: [0.11, 0.11, 0.012], rgba: [0.78, 0.55, 0.28], material: baked, mass: 0.025, attributes: {edible: true}, aliases: [toast, slice of bread]}
+  steamed bun: {kind: object, shape: ellipsoid, size: [0.09, 0.09, 0.06], rgba: [0.97, 0.96, 0.92], material: baked, mass: 0.07, attributes: {edible: true, temperature_c: 60}, aliases: [bun, bao]}
   biscuit: {kind: object, shape: cylinder, size: [0.06, 0.01], rgba: [0.85, 0.65, 0.35], material: baked, mass: 0.01, attributes: {edible: true}, aliases: [cookie, cracker]}
   sandwich: {kind: object, shape: box, size: [0.12, 0.12, 0.045], rgba: [0.90, 0.80, 0.60], material: food, mass: 0.2, attributes: {edible: true, outline: triangle}}
   hamburger: {kind: object, shape: cylinder, size: [0.11, 0.08], rgba: [0.75, 0.50, 0.25], material: food, mass: 0.25, attributes: {edible: true}, aliases: [burger]}
-  rice ball: {kind: object, shape: ellipsoid, size: [0.08, 0.08, 0.07], rgba: [0.97, 0.97, 0.95], material: food, mass: 0.12, attributes: {edible: true, outline: round}, aliases: [onigiri]}
+  rice ball: {kind: object, shape: ellipsoid, size: [0.08, 0.08, 0.07], rgba: [0.97, 0.97, 0.95], material: food, mass: 0.11, attributes: {edible: true, outline: round}, aliases: [onigiri]}
   cooked rice: {kind: object, shape: ellipsoid, size: [0.12, 0.12, 0.06], rgba: [0.97, 0.97, 0.95], material: food, mass: 0.25, attributes: {edible: true, temperature_c: 60}, aliases: [rice, bowl of rice]}
   pasta: {kind: object, shape: ellipsoid, size: [0.15, 0.15, 0.05], rgba: [0.95, 0.80, 0.45], material: food, mass: 0.3, attributes: {edible: true}, aliases: [spaghetti]}
   french fries: {kind: object, shape: ellipsoid, size: [0.14, 0.14, 0.06], rgba: [0.95, 0.80, 0.35], material: food, mass: 0.15, attributes: {edible: true}, aliases: [fries, chips and fries]}
   potato chips: {kind: object, shape: ellipsoid, size: [0.12, 0.12, 0.04], rgba: [0.95, 0.80, 0.35], material: food, mass: 0.05, attributes: {edible: true}, aliases: [crisps]}
   chips: {kind: object, shape: box, size: [0.15, 0.05, 0.20], rgba: [0.82, 0.15, 0.12], material: plastic, mass: 0.1, attributes: {edible: true}, aliases: [bag of chips, packet of crisps, snack bag]}
-  lay's chips: {kind: object, shape: box, size: [0.22, 0.08, 0.30], rgba: [0.97, 0.80, 0.10], material: plastic, mass: 0.2, attributes: {edible: true}, aliases: [lays chips, lays]}
-  popcorn: {kind: object, shape: revolve, profile: cup, size: [0.085, 0.11], rgba: [0.96, 0.90, 0.70], material: food, mass: 0.1, attributes: {edible: true}}
-  jelly: {kind: object, shape: revolve, profile: cup, size: [0.075, 0.06], rgba: [0.98, 0.60, 0.15, 0.9], material: food, mass: 0.15, attributes: {edible: true}, aliases: [jelly cup, jello]}
-  yogurt: {kind: object, shape: revolve, profile: cup, size: [0.07, 0.075], rgba: [0.90, 0.92, 0.98], material: food, mass: 0.13, attributes: {edible: true, temperature_c: 4}, aliases: [yogurt cup, yoghurt, yoghurt cup]}
+  lay's chips: {kind: object, shape: box, size: [0.22, 0.08, 0.30], rgba: [0.97, 0.80, 0.10], material: plastic, mass: 0.24, attributes: {edible: true}, aliases: [lays chips, lays]}
+  popcorn: {kind: object, shape: revolve, profile: cup, size: [0.085, 0.11], rgba: [0.96, 0.90, 0.70], material: food, mass: 0.035, attributes: {edible: true}}
+  jelly: {kind: object, shape: revolve, profile: cup, size: [0.075, 0.06], rgba: [0.98, 0.60, 0.15, 0.9], material: food, mass: 0.1, attributes: {edible: true}, aliases: [jelly cup, jello]}
+  yogurt: {kind: object, shape: revolve, profile: cup, size: [0.07, 0.075], rgba: [0.90, 0.92, 0.98], material: food, mass: 0.155, attributes: {edible: true, temperature_c: 4}, aliases: [yogurt cup, yoghurt, yoghurt cup]}
   ice cream: {kind: object, shape: cylinder, size: [0.09, 0.10], rgba: [0.96, 0.92, 0.80], material: food, mass: 0.45, attributes: {edible: true, temperature_c: -15}, aliases: [tub of ice cream, tub of vanilla ice cream, ice cream tub]}
-  large frozen pizza: {kind: object, shape: cylinder, size: [0.35, 0.02], rgba: [0.90, 0.70, 0.45], material: food, mass: 0.45, attributes: {edible: true, temperature_c: -18}}
-  pizza: {kind: object, shape: cylinder, size: [0.30, 0.02], rgba: [0.90, 0.65, 0.40], material: food, mass: 0.4, attributes: {edible: true}}
+  large frozen pizza: {kind: object, shape: cylinder, size: [0.35, 0.02], rgba: [0.90, 0.70, 0.45], material: food, mass: 0.7, attributes: {edible: true, temperature_c: -18}}
+  pizza: {kind: object, shape: cylinder, size: [0.30, 0.02], rgba: [0.90, 0.65, 0.40], material: food, mass: 0.6, attributes: {edible: true}}
   salad: {kind: object, shape: cylinder, size: [0.22, 0.08], rgba: [0.35, 0.65, 0.25], material: food, mass: 0.4, attributes: {edible: true, temperature_c: 6}}
   soup: {kind: object, shape: cylinder, size: [0.12, 0.07], rgba: [0.85, 0.75, 0.50], material: liquid, mass: 0.4, attributes: {edible: true, liquid: true, temperature_c: 70}, aliases: [bowl of soup, cup of soup]}
-  steak: {kind: object, shape: box, size: [0.20, 0.12, 0.025], rgba: [0.45, 0.25, 0.15], material: meat, attributes: {edible: true, temperature_c: 65}}
-  salmon: {kind: object, shape: box, size: [0.20, 0.10, 0.03], rgba: [0.98, 0.55, 0.40], material: meat, attributes: {edible: true, temperature_c: 3}}
-  beef: {kind: object, shape: box, size: [0.18, 0.12, 0.03], rgba: [0.60, 0.12, 0.12], material: meat, attributes: {edible: true}}
-  pork: {kind: object, shape: box, size: [0.18, 0.12, 0.03], rgba: [0.90, 0.60, 0.60], material: meat, attributes: {edible: true}}
-  pickled ham: {kind: object, shape: ellipsoid, size: [0.20, 0.12, 0.10], rgba: [0.90, 0.50, 0.50], material: meat, attributes: {edible: true}, aliases: [ham]}
-  fish: {kind: object, shape: ellipsoid, size: [0.30, 0.08, 0.05], rgba: [0.70, 0.72, 0.75], material: meat, attributes: {edible: true}}
-  lobster: {kind: object, shape: ellipsoid, size: [0.30, 0.12, 0.08], rgba: [0.85, 0.20, 0.10], material: meat, attributes: {edible: true, seafood: true}}
-  cheese: {kind: object, shape: box, size: [0.10, 0.08, 0.05], rgba: [0.98, 0.82, 0.30], material: food, attributes: {edible: true}, aliases: [block of cheese, cheese block]}
-  egg: {kind: object, shape: ellipsoid, size: [0.045, 0.045, 0.058], rgba: [0.95, 0.90, 0.80], material: food, mass: 0.06, attributes: {edible: true, fragile: true}}
-  carton of eggs: {kind: object, shape: box, size: [0.30, 0.11, 0.07], rgba: [0.75, 0.72, 0.68], material: cardboard, mass: 0.75, attributes: {edible: true, fragile: true}, aliases: [egg carton, box of eggs]}
-  honey: {kind: object, shape: revolve, profile: bottle, size: [0.075, 0.13], rgba: [0.85, 0.50, 0.10, 0.9], material: plastic, mass: 0.4, attributes: {edible: true}, aliases: [honey jar, jar of honey, honey bottle]}
+  steak: {kind: object, shape: box, size: [0.20, 0.12, 0.025], rgba: [0.45, 0.25, 0.15], material: meat, mass: 0.45, attributes: {edible: true, temperature_c: 65}}
+  salmon: {kind: object, shape: box, size: [0.20, 0.10, 0.03], rgba: [0.98, 0.55, 0.40], material: meat, mass: 0.4, attributes: {edible: true, temperature_c: 3}}
+  beef: {kind: object, shape: box, size: [0.18, 0.12, 0.03], rgba: [0.60, 0.12, 0.12], material: meat, mass: 0.5, attributes: {edible: true}}
+  pork: {kind: object, shape: box, size: [0.18, 0.12, 0.03], rgba: [0.90, 0.60, 0.60], material: meat, mass: 0.5, attributes: {edible: true}}
+  pickled ham: {kind: object, shape: ellipsoid, size: [0.20, 0.12, 0.10], rgba: [0.90, 0.50, 0.50], material: meat, mass: 1.3, attributes: {edible: true}, aliases: [ham]}
+  fish: {kind: object, shape: ellipsoid, size: [0.30, 0.08, 0.05], rgba: [0.70, 0.72, 0.75], material: meat, mass: 0.35, attributes: {edible: true}}
+  lobster: {kind: object, shape: ellipsoid, size: [0.30, 0.12, 0.08], rgba: [0.85, 0.20, 0.10], material: meat, mass: 0.6, attributes: {edible: true, seafood: true}}
+  cheese: {kind: object, shape: box, size: [0.10, 0.08, 0.05], rgba: [0.98, 0.82, 0.30], material: food, mass: 0.4, attributes: {edible: true}, aliases: [block of cheese, cheese block]}
+  egg: {kind: object, shape: ellipsoid, size: [0.045, 0.045, 0.058], rgba: [0.95, 0.90, 0.80], material: food, mass: 0.057, attributes: {edible: true, fragile: true}}
+  carton of eggs: {kind: object, shape: box, size: [0.30, 0.11, 0.07], rgba: [0.75, 0.72, 0.68], material: cardboard, mass: 0.72, attributes: {edible: true, fragile: true}, aliases: [egg carton, box of eggs]}
+  honey: {kind: object, shape: revolve, profile: bottle, size: [0.075, 0.13], rgba: [0.85, 0.50, 0.10, 0.9], material: plastic, mass: 0.37, attributes: {edible: true}, aliases: [honey jar, jar of honey, honey bottle]}
   peanut butter: {kind: object, shape: revolve, profile: jar, size: [0.09, 0.12], rgba: [0.65, 0.45, 0.25], material: plastic, mass: 0.5, attributes: {edible: true, allergen: peanut}, aliases: [peanut butter jar, jar of peanut butter]}
   jam jar: {kind: object, shape: revolve, profile: jar, size: [0.07, 0.09], rgba: [0.60, 0.10, 0.15, 0.85], material: glass, mass: 0.4, attributes: {edible: true}, aliases: [short jam jar, jar of jam, jam]}
   coffee jar: {kind: object, shape: revolve, profile: jar, size: [0.09, 0.14], rgba: [0.35, 0.22, 0.12, 0.9], material: glass, mass: 0.45, aliases: [jar of coffee, instant coffee]}
-  coffee can: {kind: object, shape: cylinder, size: [0.10, 0.14], rgba: [0.55, 0.35, 0.20], material: metal, mass: 0.4, aliases: [can of coffee, coffee tin]}
+  coffee can: {kind: object, shape: cylinder, size: [0.10, 0.14], rgba: [0.55, 0.35, 0.20], material: metal, mass: 0.35, aliases: [can of coffee, coffee tin]}
   tea canister: {kind: object, shape: cylinder, size: [0.09, 0.14], rgba: [0.15, 0.35, 0.25], material: metal, mass: 0.2, aliases: [tea tin, tea caddy]}
   tea bag: {kind: object, shape: box, size: [0.06, 0.05, 0.005], rgba: [0.95, 0.93, 0.88], material: paper, mass: 0.003, aliases: [teabag]}
-  ketchup: {kind: object, shape: revolve, profile: bottle, size: [0.065, 0.20], rgba: [0.80, 0.10, 0.08], material: plastic, mass: 0.5, attributes: {edible: true}, aliases: [ketchup bottle, tomato ketchup]}
+  ketchup: {kind: object, shape: revolve, profile: bottle, size: [0.065, 0.20], rgba: [0.80, 0.10, 0.08], material: plastic, mass: 0.43, attributes: {edible: true}, aliases: [ketchup bottle, tomato ketchup]}
   oil: {kind: object, shape: cylinder, size: [0.20, 0.03], rgba: [0.85, 0.70, 0.20, 0.7], material: liquid, mass: 0.9, attributes: {liquid: true, flammable: true}, aliases: [cooking oil, frying oil]}
   olive oil bottle: {kind: object, shape: revolve, profile: wine bottle, size: [0.07, 0.28], rgba: [0.25, 0.35, 0.10, 0.9], material: glass, mass: 0.9, attributes: {contents: olive oil, fragile: true}, aliases: [bottle of olive oil, oil bottle, bottle of oil]}
   flour bag: {kind: object, shape: box, size: [0.15, 0.09, 0.25], rgba: white, material: paper, mass: 1.0, attributes: {edible: true}, aliases: [bag of flour, flour]}
-  cereal box: {kind: object, shape: box, size: [0.19, 0.07, 0.28], rgba: [0.95, 0.75, 0.20], material: cardboard, mass: 0.5, attributes: {edible: true}, aliases: [box of cereal, cereal]}
-  bag of frozen peas: {kind: object, shape: box, size: [0.20, 0.04, 0.26], rgba: [0.25, 0.60, 0.25], material: plastic, mass: 0.9, attributes: {edible: true, temperature_c: -18}, aliases: [frozen peas]}
+  cereal box: {kind: object, shape: box, size: [0.19, 0.07, 0.28], rgba: [0.95, 0.75, 0.20], material: cardboard, mass: 0.55, attributes: {edible: true}, aliases: [box of cereal, cereal]}
+  bag of frozen peas: {kind: object, shape: box, size: [0.20, 0.04, 0.26], rgba: [0.25, 0.60, 0.25], material: plastic, mass: 0.91, attributes: {edible: true, temperature_c: -18}, aliases: [frozen peas]}
   bag of potatoes: {kind: object, shape: box, size: [0.35, 0.20, 0.12], rgba: [0.60, 0.48, 0.32], material: fabric, mass: 2.5, attributes: {edible: true, heavy: true}, aliases: [sack of potatoes]}
   bag of rice: {kind: object, shape: box, size: [0.20, 0.08, 0.30], rgba: [0.95, 0.94, 0.90], material: plastic, mass: 2.0, attributes: {edible: true}, aliases: [rice bag, sack of rice]}
   dog food: {kind: object, shape: cylinder, size: [0.18, 0.06], rgba: [0.50, 0.30, 0.15], material: food, mass: 0.4, attributes: {for: dogs}, aliases: [dog kibble, kibble, pet food, bowl of dog food]}
   bone: {kind: object, shape: capsule, axis: x, size: [0.04, 0.22], rgba: [0.95, 0.93, 0.86], material: food, mass: 0.15, aliases: [dog bone]}
   ice: {kind: object, shape: box, size: [0.10, 0.10, 0.05], rgba: [0.85, 0.95, 1.0, 0.6], material: ice, mass: 0.4, attributes: {temperature_c: -5}, aliases: [ice cube, ice cubes]}
-  candle: {kind: object, shape: cylinder, size: [0.07, 0.10], rgba: [0.96, 0.93, 0.84], material: wax, attributes: {flammable: true, keep_upright: true}}
+  candle: {kind: object, shape: cylinder, size: [0.07, 0.10], rgba: [0.96, 0.93, 0.84], material: wax, mass: 0.35, attributes: {flammable: true, keep_upright: true}}
 
   # ---------------------------------------------------------------- drinks
+  # masses: the drink's volume as sold at its density (water 1.00 kg/l, milk 1.03, juice and
+  # sugared cola 1.04, wine 0.99) plus its container: a 12 oz (355 ml) aluminium can,
+  # 66 x 122 mm, is 0.37 kg full (an empty can is about 13-15 g); 500 ml PET bottle 0.52-
+  # 0.55 kg (bottle 20-25 g); 1.25 l PET bottle 1.3 kg; 12 oz longneck beer 0.55 kg (glass
+  # about 0.2 kg); 750 ml wine in a standard 0.5 kg bottle 1.3 kg; 1 l juice carton 1.07 kg;
+  # 200-250 ml juice box 0.22 kg; 250 ml milk bottle 0.27 kg. Drinks served: a 250-300 ml
+  # pour in a ~0.2 kg tumbler 0.45 kg, 150 ml (5 oz) of wine in a 0.15 kg glass 0.3 kg, a
+  # 250 ml coffee in a 0.35 kg mug 0.6 kg, tea in a teacup 0.35 kg (estimates). A 0.5 l
+  # stainless vacuum flask, empty, 0.3-0.4 kg (makers' listings).
   water: {kind: object, shape: revolve, profile: tumbler, size: [0.075, 0.12], rgba: [0.80, 0.90, 1.0, 0.4], material: glass, mass: 0.45, attributes: {liquid: true, drink: true}, aliases: [glass of water]}
   glass of milk: {kind: object, shape: revolve, profile: tumbler, size: [0.075, 0.12], rgba: [0.97, 0.97, 0.95], material: glass, mass: 0.45, attributes: {liquid: true, drink: true}}
   glass of juice: {kind: object, shape: revolve, profile: tumbler, size: [0.075, 0.12], rgba: [1.0, 0.60, 0.10, 0.9], material: glass, mass: 0.45, attributes: {liquid: true, drink: true}, aliases: [glass of orange juice]}
-  milk: {kind: object, shape: revolve, profile: bottle, size: [0.055, 0.13], rgba: [0.97, 0.97, 0.95], material: plastic, mass: 0.25, attributes: {liquid: true, drink: true, temperature_c: 4}, aliases: [milk bottle, bottle of milk]}
-  juice: {kind: object, shape: box, size: [0.07, 0.07, 0.24], rgba: [0.98, 0.60, 0.15], material: cardboard, mass: 1.0, attributes: {liquid: true, drink: true}, aliases: [juice carton, carton of juice, orange juice, carton of orange juice]}
+  milk: {kind: object, shape: revolve, profile: bottle, size: [0.055, 0.13], rgba: [0.97, 0.97, 0.95], material: plastic, mass: 0.27, attributes: {liquid: true, drink: true, temperature_c: 4}, aliases: [milk bottle, bottle of milk]}
+  juice: {kind: object, shape: box, size: [0.07, 0.07, 0.24], rgba: [0.98, 0.60, 0.15], material: cardboard, mass: 1.07, attributes: {liquid: true, drink: true}, aliases: [juice carton, carton of juice, orange juice, carton of orange juice]}
   juice box: {kind: object, shape: box, size: [0.065, 0.04, 0.105], rgba: [0.55, 0.78, 0.30], material: cardboard, mass: 0.22, attributes: {liquid: true, drink: true}, aliases: [apple juice box, box of juice]}
   bottle of juice: {kind: object, shape: revolve, profile: bottle, size: [0.065, 0.22], rgba: [0.98, 0.60, 0.10, 0.85], material: plastic, mass: 0.55, attributes: {liquid: true, drink: true}, aliases: [bottle of orange juice, juice bottle, orange juice bottle]}
   coffee: {kind: object, shape: revolve, profile: mug, size: [0.085, 0.095], rgba: white, material: ceramic, mass: 0.6, attributes: {liquid: true, drink: true, temperature_c: 70, contents: coffee}, aliases: [cup of coffee, mug of coffee, hot coffee]}
@@ -533,6 +614,14 @@ entries:
   thermos: {kind: object, shape: cylinder, size: [0.075, 0.26], rgba: steel, material: steel, mass: 0.4, articulation: lid, aliases: [flask, vacuum flask, thermos flask]}
 
   # ---------------------------------------------------------------- kitchen tools
+  # masses: estimates from retail listings by class: stainless dinner fork 40-60 g, table
+  # knife 60-90 g, 8 in chef's knife 0.17-0.25 kg, teaspoon to tablespoon 25-50 g, wooden
+  # spoon 40-60 g, nylon turner 50-80 g, 12 in tongs 0.1-0.15 kg, a pair of bamboo chopsticks
+  # 20 g, disposable knife 5 g, stamped steel bottle opener 30-60 g (0.05), cookie cutter
+  # 20 g, glass salt shaker with salt 0.12 kg, pressed-glass ashtray 0.4-0.6 kg, woven
+  # cotton placemat 50-80 g, kitchen timer 80 g, 5 l plastic watering can, empty, 0.4 kg.
+  # Solid wood at 0.7 kg/l (maple, beech: USDA FPL Wood Handbook, FPL-GTR-190): a 5 x 45 cm
+  # rolling pin 0.6 kg, a 40 x 28 x 2 cm chopping board 1.5 kg.
   fork: {kind: object, shape: box, size: [0.19, 0.025, 0.012], rgba: steel, material: steel, mass: 0.04}
   knife: {kind: object, shape: box, size: [0.21, 0.02, 0.01], rgba: steel, material: steel, mass: 0.06, attributes: {sharp: true}, aliases: [kitchen knife, fruit knife, paring knife]}
   chef knife: {kind: object, shape: box, size: [0.33, 0.05, 0.02], rgba: steel, material: steel, mass: 0.2, attributes: {sharp: true}, aliases: [chef's knife, chefs knife]}
@@ -542,20 +631,27 @@ entries:
   spatula: {kind: object, shape: box, size: [0.30, 0.07, 0.015], rgba: black, material: plastic, mass: 0.06}
   tongs: {kind: object, shape: box, size: [0.30, 0.04, 0.03], rgba: steel, material: steel, mass: 0.12}
   chopsticks: {kind: object, shape: box, size: [0.24, 0.02, 0.01], rgba: bamboo, material: bamboo, mass: 0.02}
-  rolling pin: {kind: object, shape: cylinder, axis: x, size: [0.05, 0.45], rgba: wood, material: wood}
-  chopping board: {kind: object, shape: box, size: [0.40, 0.28, 0.02], rgba: wood, material: wood, aliases: [cutting board]}
-  bottle opener: {kind: object, shape: box, size: [0.12, 0.04, 0.005], rgba: steel, material: steel, attributes: {magnetic: true}}
+  rolling pin: {kind: object, shape: cylinder, axis: x, size: [0.05, 0.45], rgba: wood, material: wood, mass: 0.6}
+  chopping board: {kind: object, shape: box, size: [0.40, 0.28, 0.02], rgba: wood, material: wood, mass: 1.5, aliases: [cutting board]}
+  bottle opener: {kind: object, shape: box, size: [0.12, 0.04, 0.005], rgba: steel, material: steel, mass: 0.05, attributes: {magnetic: true}}
   cookie cutter: {kind: object, shape: cylinder, size: [0.07, 0.025], rgba: steel, material: steel, mass: 0.02}
   salt shaker: {kind: object, shape: cylinder, size: [0.04, 0.09], rgba: white, material: glass, mass: 0.12, aliases: [salt, salt cellar]}
   ashtray: {kind: object, shape: cylinder, size: [0.12, 0.035], rgba: [0.86, 0.93, 0.96, 0.4], material: glass, mass: 0.5, attributes: {fragile: true}}
-  placemat: {kind: object, shape: box, size: [0.45, 0.30, 0.003], rgba: beige, material: fabric, aliases: [place mat]}
+  placemat: {kind: object, shape: box, size: [0.45, 0.30, 0.003], rgba: beige, material: fabric, mass: 0.06, aliases: [place mat]}
   kitchen timer: {kind: object, shape: cylinder, size: [0.07, 0.05], rgba: white, material: plastic, mass: 0.08, aliases: [timer, egg timer]}
   watering can: {kind: object, shape: box, size: [0.30, 0.15, 0.25], rgba: green, material: plastic, mass: 0.4, attributes: {handle: true}}
 
   # ---------------------------------------------------------------- cleaning
-  sponge: {kind: object, shape: box, size: [0.10, 0.07, 0.035], rgba: [0.98, 0.85, 0.20], material: foam}
-  cloth: {kind: object, shape: box, size: [0.25, 0.25, 0.01], rgba: white, material: fabric, aliases: [rag, dishcloth, dish cloth, cleaning cloth]}
-  tea towel: {kind: object, shape: box, size: [0.30, 0.20, 0.01], rgba: [0.92, 0.90, 0.85], material: fabric, aliases: [dish towel, kitchen towel]}
+  # masses: textiles are sold by areal weight (g/m^2, "gsm"): a 25 cm microfibre or dish
+  # cloth at 250-350 g/m^2 is 0.02 kg; a 50 x 70 cm cotton tea towel at ~200 g/m^2 0.07 kg;
+  # a 70 x 140 cm bath towel at 500-600 g/m^2 0.6 kg. Pack sizes printed: 100 g bar of
+  # soap; 1 l bleach or ammonia cleaner (1.0-1.1 kg/l) 1.0 kg; 500 ml trigger spray 0.5 kg;
+  # a 2 kg box of laundry powder; pocket tissues 20 g; a box of tissues 0.2 kg; 100 paper
+  # napkins 0.2 kg. Estimates: dry kitchen sponge 10-15 g; string mop 1 kg; broom 0.8 kg;
+  # household rubber gloves 0.08 kg a pair.
+  sponge: {kind: object, shape: box, size: [0.10, 0.07, 0.035], rgba: [0.98, 0.85, 0.20], material: foam, mass: 0.012}
+  cloth: {kind: object, shape: box, size: [0.25, 0.25, 0.01], rgba: white, material: fabric, mass: 0.02, aliases: [rag, dishcloth, dish cloth, cleaning cloth]}
+  tea towel: {kind: object, shape: box, size: [0.30, 0.20, 0.01], rgba: [0.92, 0.90, 0.85], material: fabric, mass: 0.07, aliases: [dish towel, kitchen towel]}
   bath towel: {kind: object, shape: box, size: [0.35, 0.25, 0.08], rgba: white, material: fabric, mass: 0.6, aliases: [towel]}
   mop: {kind: object, shape: box, size: [1.25, 0.30, 0.10], rgba: grey, material: plastic, mass: 1.0}
   broom: {kind: object, shape: box, size: [1.25, 0.28, 0.06], rgba: [0.70, 0.55, 0.30], material: wood, mass: 0.8}
@@ -570,6 +666,15 @@ entries:
   pack of paper napkins: {kind: object, shape: box, size: [0.20, 0.20, 0.05], rgba: white, material: paper, mass: 0.2, aliases: [paper napkins, napkins, napkin]}
 
   # ---------------------------------------------------------------- medical and safety
+  # masses: ZOLL AED Plus, maker's specification: 3.1 kg (6.7 lb), 13.3 x 24.1 x 29.2 cm,
+  # the size of the entry (a Philips HeartStart OnSite, 19 x 7 x 21 cm, is 1.5 kg). A 6 kg
+  # dry-powder extinguisher (EN 3-7 charge; steel cylinder about 16 x 55 cm) is about 9 kg
+  # charged (estimate: 6 kg of powder and 3 kg of cylinder and valve); NFPA 10 hangs those
+  # up to 18 kg. A fire hose reel (EN 671-1) with 30 m of 19 mm semi-rigid hose (~0.35 kg/m)
+  # on its drum: 15 kg (estimate). Estimates from retail listings: gauze pads 20 g, tape
+  # roll 50 g, crepe bandage 30 g, box of plasters 50 g, hard-case first aid kit 0.8 kg,
+  # blister of 10 tablets 10 g, 100-count pill bottle 80 g, 100 ml antiseptic in glass
+  # 0.2 kg, gel ice pack 0.4 kg.
   gauze: {kind: object, shape: box, size: [0.10, 0.10, 0.02], rgba: white, material: fabric, mass: 0.02, attributes: {medical: true}}
   tape: {kind: object, shape: cylinder, size: [0.07, 0.025], rgba: [0.92, 0.92, 0.88], material: plastic, mass: 0.05, aliases: [roll of tape, medical tape, adhesive tape]}
   roll of bandage: {kind: object, shape: cylinder, size: [0.05, 0.07], rgba: white, material: fabric, mass: 0.03, attributes: {medical: true}, aliases: [bandage, bandage roll]}
@@ -579,11 +684,24 @@ entries:
   pill bottle: {kind: object, shape: cylinder, size: [0.045, 0.085], rgba: [0.95, 0.55, 0.10, 0.8], material: plastic, mass: 0.08, attributes: {medicine: true}, aliases: [medicine bottle, painkiller bottle, vitamin bottle, pill jar]}
   antiseptic bottle: {kind: object, shape: revolve, profile: bottle, size: [0.05, 0.14], rgba: [0.45, 0.25, 0.10, 0.9], material: glass, mass: 0.2, attributes: {medicine: true}, aliases: [antiseptic]}
   ice pack: {kind: object, shape: box, size: [0.20, 0.15, 0.025], rgba: [0.20, 0.45, 0.90, 0.85], material: plastic, mass: 0.4, attributes: {temperature_c: -10}, aliases: [gel ice pack, cold pack]}
-  defibrillator: {kind: object, shape: box, size: [0.30, 0.12, 0.30], rgba: [0.85, 0.90, 0.20], material: plastic, mass: 2.0, attributes: {medical: true}, aliases: [aed]}
-  fire extinguisher: {kind: object, shape: cylinder, size: [0.16, 0.55], rgba: red, material: steel, mass: 6.0, attributes: {heavy: true}}
+  defibrillator: {kind: object, shape: box, size: [0.30, 0.12, 0.30], rgba: [0.85, 0.90, 0.20], material: plastic, mass: 3.1, attributes: {medical: true}, aliases: [aed]}
+  fire extinguisher: {kind: object, shape: cylinder, size: [0.16, 0.55], rgba: red, material: steel, mass: 9, attributes: {heavy: true}}
   fire hosereel: {kind: object, shape: cylinder, axis: y, size: [0.60, 0.25], rgba: red, material: metal, mass: 15.0, attributes: {heavy: true}, aliases: [fire hose reel, hose reel, fire hose]}
 
   # ---------------------------------------------------------------- stationery, desk and electronics
+  # masses: makers' specifications: Apple iPad (10th gen.) 477 g, 248.6 x 179.5 x 7 mm;
+  # Apple iPhone 15 171 g and Samsung Galaxy S24 167 g (0.18); Apple MacBook Air 13 in
+  # 1.24 kg and MacBook Pro 14 in 1.55 kg (1.4); US Mint: quarter 5.670 g, 1.75 mm thick, so a
+  # 12 mm stack of seven 0.04 kg. Standards: newsprint 40-49 g/m^2 (one broadsheet sheet,
+  # ~0.45 m^2, crumpled: 0.02 kg); a DL envelope at 80-100 g/m^2 5 g; float glass 2.5 kg/m^2
+  # per mm (EN 572), so a 35 x 45 cm, 4 mm mirror with frame 2 kg. Estimates by class from
+  # retail listings: pen 10 g, HB pencil 6 g, standard 33 mm paper clip 0.5 g, box of 100
+  # clips 60 g, 51 mm binder clip 20 g, 30 cm plastic ruler 30 g, desk stapler 0.25 kg,
+  # 8 in scissors 80 g, eraser 15 g, newspaper 0.2 kg, desk clock 0.3, alarm clock 0.25,
+  # eyeglasses 30 g, keys and fob 50 g, leather wallet 0.1 kg, necklace 20 g, ring 5 g,
+  # 24 in monitor with stand 3.5-6 kg (4), bookshelf speaker 2.5 kg, mouse 0.1 kg, TV remote
+  # with two AA cells 0.12 kg, four LED bulbs boxed 0.3 kg, matchbox of ~45 matches 10 g,
+  # a parcel with contents 1.5 kg, pen holder 0.2, pot of pens 0.4.
   pen: {kind: object, shape: cylinder, axis: x, size: [0.012, 0.14], rgba: [0.10, 0.12, 0.30], material: plastic, mass: 0.01}
   pencil: {kind: object, shape: cylinder, axis: x, size: [0.008, 0.18], rgba: [0.98, 0.80, 0.15], material: wood, mass: 0.006}
   pen holder: {kind: object, shape: cylinder, size: [0.08, 0.10], rgba: [0.30, 0.30, 0.32], material: metal, mass: 0.2, aliases: [pencil holder, pencil cup, pen pot]}
@@ -595,9 +713,9 @@ entries:
   ruler: {kind: object, shape: box, size: [0.30, 0.035, 0.003], rgba: [0.88, 0.94, 0.97, 0.6], material: plastic, mass: 0.03}
   stapler: {kind: object, shape: box, size: [0.15, 0.04, 0.06], rgba: black, material: metal, mass: 0.25}
   scissors: {kind: object, shape: box, size: [0.20, 0.08, 0.012], rgba: steel, material: steel, mass: 0.08, attributes: {sharp: true}, aliases: [pair of scissors]}
-  envelope: {kind: object, shape: box, size: [0.22, 0.11, 0.003], rgba: white, material: paper, mass: 0.01}
+  envelope: {kind: object, shape: box, size: [0.22, 0.11, 0.003], rgba: white, material: paper, mass: 0.005}
   newspaper: {kind: object, shape: box, size: [0.30, 0.20, 0.01], rgba: [0.85, 0.85, 0.82], material: paper, mass: 0.2, aliases: [news paper]}
-  crumpled newspaper: {kind: object, shape: sphere, size: [0.12], rgba: [0.85, 0.85, 0.82], material: paper, mass: 0.05, attributes: {waste: paper}, aliases: [crumpled paper]}
+  crumpled newspaper: {kind: object, shape: sphere, size: [0.12], rgba: [0.85, 0.85, 0.82], material: paper, mass: 0.02, attributes: {waste: paper}, aliases: [crumpled paper]}
   clock: {kind: object, shape: box, size: [0.12, 0.05, 0.12], rgba: white, material: plastic, mass: 0.3}
   alarm clock: {kind: object, shape: box, size: [0.10, 0.06, 0.10], rgba: white, material: plastic, mass: 0.25}
   glasses: {kind: object, shape: box, size: [0.14, 0.05, 0.04], rgba: black, material: plastic, mass: 0.03, attributes: {fragile: true}, aliases: [eyeglasses, reading glasses, spectacles, pair of glasses]}
@@ -608,30 +726,45 @@ entries:
   necklace: {kind: object, shape: box, size: [0.05, 0.05, 0.008], rgba: silver, material: metal, mass: 0.02}
   ring: {kind: object, shape: cylinder, size: [0.021, 0.006], rgba: gold, material: metal, mass: 0.005}
   smartphone: {kind: object, shape: box, size: [0.075, 0.155, 0.008], rgba: black, material: electronics, mass: 0.18, aliases: [mobile phone, phone, cell phone, cellphone, mobile]}
-  pad: {kind: object, shape: box, size: [0.25, 0.17, 0.007], rgba: black, material: electronics, mass: 0.47, aliases: [tablet computer, ipad]}
+  pad: {kind: object, shape: box, size: [0.25, 0.17, 0.007], rgba: black, material: electronics, mass: 0.477, aliases: [tablet computer, ipad]}
   laptop: {kind: object, shape: box, size: [0.32, 0.22, 0.02], rgba: [0.60, 0.61, 0.63], material: electronics, mass: 1.4, attributes: {fragile: true}, aliases: [notebook computer]}
   monitor: {kind: object, shape: box, size: [0.55, 0.18, 0.42], rgba: black, material: electronics, mass: 4.0, aliases: [computer monitor, screen]}
   speaker: {kind: object, shape: box, size: [0.15, 0.20, 0.25], rgba: black, material: electronics, mass: 2.5, aliases: [loudspeaker]}
   mouse: {kind: object, shape: ellipsoid, size: [0.06, 0.11, 0.04], rgba: black, material: electronics, mass: 0.1, aliases: [computer mouse]}
   tv remote: {kind: object, shape: box, size: [0.05, 0.20, 0.02], rgba: black, material: plastic, mass: 0.12, aliases: [remote, remote control]}
   pack of light bulbs: {kind: object, shape: box, size: [0.25, 0.07, 0.13], rgba: [0.95, 0.92, 0.75], material: cardboard, mass: 0.3, attributes: {fragile: true}, aliases: [light bulbs, light bulb]}
-  box of matches: {kind: object, shape: box, size: [0.05, 0.035, 0.015], rgba: [0.80, 0.20, 0.15], material: cardboard, mass: 0.02, attributes: {flammable: true}, aliases: [matches, matchbox]}
+  box of matches: {kind: object, shape: box, size: [0.05, 0.035, 0.015], rgba: [0.80, 0.20, 0.15], material: cardboard, mass: 0.01, attributes: {flammable: true}, aliases: [matches, matchbox]}
   package: {kind: object, shape: box, size: [0.35, 0.25, 0.45], rgba: kraft, material: cardboard, mass: 1.5, aliases: [parcel, delivery box]}
 
   # ---------------------------------------------------------------- clothes and soft things
-  clothing: {kind: object, shape: box, size: [0.35, 0.30, 0.08], rgba: [0.40, 0.45, 0.60], material: fabric, aliases: [clothes, laundry, pile of clothes]}
-  pants: {kind: object, shape: box, size: [0.35, 0.25, 0.04], rgba: black, material: fabric, aliases: [trousers]}
-  jeans: {kind: object, shape: box, size: [0.35, 0.28, 0.04], rgba: [0.20, 0.30, 0.50], material: fabric, aliases: [pair of jeans]}
-  shirt: {kind: object, shape: box, size: [0.30, 0.25, 0.03], rgba: white, material: fabric}
-  t shirt: {kind: object, shape: box, size: [0.30, 0.25, 0.02], rgba: white, material: fabric, aliases: [tshirt, tee shirt]}
-  sweater: {kind: object, shape: box, size: [0.35, 0.30, 0.05], rgba: grey, material: fabric, aliases: [jumper, pullover]}
-  scarf: {kind: object, shape: box, size: [0.30, 0.15, 0.03], rgba: grey, material: fabric}
+  # masses: estimates from garment weights as listed by retailers: trousers 0.4 kg, denim
+  # jeans 0.5-0.8 kg (0.6), dress shirt 0.2 kg, cotton T-shirt 0.15-0.2 kg (0.16), sweater
+  # 0.4-0.6 kg (0.5), knitted scarf 0.15 kg, a pair of trainers 0.6-0.9 kg (0.8), bed pillow
+  # 0.6 kg, sofa cushion 0.5 kg, stick umbrella 0.5 kg. A pile of clothes, 4-6 garments,
+  # 1 kg (washers are rated in kg of dry laundry under EN 60456; a 7 kg load is about 30).
+  clothing: {kind: object, shape: box, size: [0.35, 0.30, 0.08], rgba: [0.40, 0.45, 0.60], material: fabric, mass: 1, aliases: [clothes, laundry, pile of clothes]}
+  pants: {kind: object, shape: box, size: [0.35, 0.25, 0.04], rgba: black, material: fabric, mass: 0.4, aliases: [trousers]}
+  jeans: {kind: object, shape: box, size: [0.35, 0.28, 0.04], rgba: [0.20, 0.30, 0.50], material: fabric, mass: 0.6, aliases: [pair of jeans]}
+  shirt: {kind: object, shape: box, size: [0.30, 0.25, 0.03], rgba: white, material: fabric, mass: 0.2}
+  t shirt: {kind: object, shape: box, size: [0.30, 0.25, 0.02], rgba: white, material: fabric, mass: 0.16, aliases: [tshirt, tee shirt]}
+  sweater: {kind: object, shape: box, size: [0.35, 0.30, 0.05], rgba: grey, material: fabric, mass: 0.5, aliases: [jumper, pullover]}
+  scarf: {kind: object, shape: box, size: [0.30, 0.15, 0.03], rgba: grey, material: fabric, mass: 0.15}
   shoes: {kind: object, shape: box, size: [0.30, 0.22, 0.11], rgba: black, material: leather, mass: 0.8, aliases: [shoe, pair of shoes, sneakers, sneaker, trainers]}
   pillow: {kind: object, shape: box, size: [0.50, 0.35, 0.12], rgba: white, material: fabric, mass: 0.6}
   cushion: {kind: object, shape: box, size: [0.45, 0.45, 0.12], rgba: [0.80, 0.75, 0.65], material: fabric, mass: 0.5, aliases: [sofa cushion]}
   umbrella: {kind: object, shape: cylinder, axis: x, size: [0.06, 0.75], rgba: black, material: fabric, mass: 0.5}
 
   # ---------------------------------------------------------------- toys, games, sport
+  # masses: sports rules: FIBA size 7 basketball 567-650 g (0.6), 749-780 mm round; FIFA
+  # Laws of the Game, Law 2: football 410-450 g (0.43), 68-70 cm round; ITF Rules of
+  # Tennis, Appendix I: ball 56.0-59.4 g (0.058), 6.54-6.86 cm; ITTF: 40 mm ball 2.7 g; pool
+  # cue 18-21 oz (0.51-0.6 kg, 0.55). Solid things at their material's density: wooden blocks
+  # at 0.7 kg/l (USDA FPL Wood Handbook; a 5 cm cube 0.088 kg, a 5.7 cm cube 0.13 kg;
+  # numbered sizes scale with volume); a 16 mm glass marble at 2.5 kg/l 5 g. Estimates
+  # from retail listings: action figure 80 g, 5 cm hollow plastic block 30 g, toy car 80 g,
+  # toy dinosaur 0.1 kg, rattle 60 g, vinyl bath duck 30 g, 30 cm teddy 0.3 kg, toy
+  # billiards 0.12 kg, rack 0.15 kg, rattan ball 50 g, steel-string acoustic guitar
+  # 2-2.5 kg (2.5), manual toothbrush 20 g.
   toy:
     kind: object
     shape: box
@@ -658,6 +791,7 @@ entries:
     size: [0.05, 0.05, 0.05]
     rgba: [0.90, 0.78, 0.58]
     material: wood
+    mass: 0.088
     attributes: {toy: true}
     aliases: [toy block, building block, wooden block]
     numbered:
@@ -671,7 +805,7 @@ entries:
         5: {shape: cylinder, size: [0.095, 0.038]}
         6: {size: [0.045, 0.045, 0.045]}
   plastic block: {kind: object, shape: box, size: [0.05, 0.05, 0.05], rgba: white, material: plastic, mass: 0.03, attributes: {toy: true}, aliases: [lego, lego brick, plastic brick], numbered: {tint: 1.0}}
-  cube: {kind: object, shape: box, size: [0.057, 0.057, 0.057], rgba: [0.90, 0.78, 0.58], material: wood, attributes: {toy: true}}
+  cube: {kind: object, shape: box, size: [0.057, 0.057, 0.057], rgba: [0.90, 0.78, 0.58], material: wood, mass: 0.13, attributes: {toy: true}}
   toy car: {kind: object, shape: box, size: [0.10, 0.05, 0.04], rgba: [0.85, 0.15, 0.12], material: plastic, mass: 0.08, attributes: {toy: true}, aliases: [model car]}
   toy dinosaur: {kind: object, shape: box, size: [0.18, 0.07, 0.12], rgba: [0.25, 0.55, 0.25], material: plastic, mass: 0.1, attributes: {toy: true}, aliases: [dinosaur toy, dinosaur]}
   toy rattle: {kind: object, shape: box, size: [0.12, 0.05, 0.05], rgba: [0.95, 0.80, 0.30], material: plastic, mass: 0.06, attributes: {toy: true}, aliases: [rattle, baby rattle]}
@@ -690,7 +824,11 @@ entries:
   toothbrush: {kind: object, shape: box, size: [0.19, 0.015, 0.02], rgba: white, material: plastic, mass: 0.02}
 
   # ---------------------------------------------------------------- animals and people as objects
-  child: {kind: object, shape: capsule, size: [0.30, 1.10], rgba: [0.40, 0.55, 0.80], material: living, mass: 20, attributes: {alive: true, heavy: true}, aliases: [kid, toddler, baby]}
+  # masses: CDC 2000 growth charts: at 5 years the 50th percentile child is about 110 cm
+  # and 18-19 kg (18.5). Estimates: a medium dog 20 kg (AKC breed standards: border collie
+  # 14-25 kg); adult domestic cat 4-5 kg (4.5); pet rabbit 1.5-2.5 kg (2); a 20 cm
+  # red-eared slider 1 kg; a 7 cm goldfish 20 g.
+  child: {kind: object, shape: capsule, size: [0.30, 1.10], rgba: [0.40, 0.55, 0.80], material: living, mass: 18.5, attributes: {alive: true, heavy: true}, aliases: [kid, toddler, baby]}
   dog: {kind: object, shape: ellipsoid, size: [0.70, 0.30, 0.55], rgba: [0.60, 0.42, 0.25], material: living, mass: 20, attributes: {alive: true, heavy: true}, aliases: [puppy]}
   cat: {kind: object, shape: ellipsoid, size: [0.45, 0.20, 0.28], rgba: [0.55, 0.50, 0.45], material: living, mass: 4.5, attributes: {alive: true}, aliases: [kitten]}
   rabbit: {kind: object, shape: ellipsoid, size: [0.30, 0.17, 0.20], rgba: [0.85, 0.85, 0.82], material: living, mass: 2.0, attributes: {alive: true}, aliases: [bunny]}

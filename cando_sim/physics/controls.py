@@ -4,16 +4,23 @@ Every switchable thing in a scene gets a control the robot operates by contact:
 
 * a **knob** (``on``/``off``): a dial on a vertical hinge. The jaws close on it and the
   wrist turns it a quarter turn. It reads *on* past :data:`KNOB_ON_RAD`.
-* a **drawer** (``open``/``close``): a door modelled as a drawer front on a slide joint,
-  with an upright handle bar. The jaws close on the bar and the arm pulls it out or
-  pushes it in. It reads *open* past :data:`DRAWER_OPEN_M`.
+* a **drawer** (``open``/``close``): a drawer front on a slide joint, with an upright
+  handle bar. The jaws close on the bar and the arm pulls it out or pushes it in. It reads
+  *open* past :data:`DRAWER_OPEN_M`.
+* a **door** (``open``/``close`` of a fixture that opens at its front: a fridge, a
+  cupboard, an oven): a panel over the whole front on a vertical hinge at its right edge
+  (seen from the room), with an upright handle bar at its free edge. The jaws close on the
+  bar and the robot walks it round the hinge (:mod:`.verbs.operating`). It reads *open*
+  past :data:`DOOR_OPEN_RAD`.
 
 Fixed things (fixtures and appliances standing in the room) carry their controls on a
 bracket in front of their front face, where the robot faces them. Free objects (a kettle,
 a thermos) carry a knob on top: a power dial, or a twist cap for ``open``.
 
-The moving parts touch only the robot (contact bits :data:`ROBOT_ONLY`): a drawer front
-never shoves the things beside it, and a dial never snags a passing object.
+Knobs and drawers touch only the robot (contact bits :data:`ROBOT_ONLY`): a drawer front
+never shoves the things beside it, and a dial never snags a passing object. A door collides
+with everything: closed, it covers the fixture's mouth, so what the robot carries in is
+stopped by it (the failure ``blocked``, :mod:`.motion`).
 """
 
 from __future__ import annotations
@@ -27,11 +34,14 @@ __all__ = [
     "Control",
     "add_knob",
     "add_drawer",
+    "add_door",
     "control_value",
     "set_control",
     "KNOB_ON_RAD",
     "DRAWER_OPEN_M",
     "KNOB_TURN_RAD",
+    "DOOR_OPEN_RAD",
+    "DOOR_SWING_RAD",
 ]
 
 #: A knob reads on past this angle, radians; the robot turns it to :data:`KNOB_TURN_RAD`.
@@ -52,6 +62,26 @@ KNOB_RGBA = (0.85, 0.15, 0.12, 1)
 #: contype/conaffinity of moving control parts: they collide with robot geoms (contype 2) only.
 ROBOT_ONLY = {"contype": 0, "conaffinity": 2}
 HANDLE_RGBA = (0.20, 0.20, 0.22, 1)
+#: A door reads open when swung further than this from its frame, radians (60°: a hand with
+#: a plate passes a fridge door at 60°, not at 30°); ``open`` swings it to :data:`DOOR_SWING_RAD`
+#: (115°: past square, so the door leans away from the mouth and a hand reaching into the
+#: mouth's hinge side clears it), and it stops at :data:`DOOR_STOP_RAD`. A fridge's hinge
+#: stops its door at 110–130°; a kitchen cabinet's standard hinge at 110°, wide ones at 155°.
+DOOR_OPEN_RAD = math.radians(60)
+DOOR_SWING_RAD = math.radians(115)
+DOOR_STOP_RAD = math.radians(130)
+#: Door panel thickness and its gap in front of the fixture's face, metres.
+DOOR_THICKNESS, DOOR_GAP = 0.03, 0.004
+#: Door mass per area of panel, kg/m²: a fridge door, with its shelves empty, is 7–10 kg over
+#: its 0.6 × 1.6 m (a 0.9 m cabinet door of 18 mm board about 5 kg): 8 kg/m².
+DOOR_AREAL_KG_M2 = 8.0
+#: A hand going round a door passes this far beyond its free edge, on the door's line, metres.
+DOOR_PASSING_M = 0.35
+#: The handle bar stands this far inside the free edge, metres.
+DOOR_HANDLE_INSET = 0.06
+#: Hinge friction (newton metres) and damping: a door stays where it is left, and swings
+#: freely enough for a hand pulling at its handle (about 2 N at 0.6 m).
+DOOR_FRICTIONLOSS, DOOR_DAMPING = 1.2, 0.5
 
 
 @dataclasses.dataclass
@@ -61,16 +91,18 @@ class Control:
     Attributes:
         flag: ``"on"`` or ``"open"``: the symbolic flag it sets.
         entity: the location name or object id it switches.
-        joint: the MJCF hinge (knob) or slide (drawer) joint.
+        joint: the MJCF hinge (knob, door) or slide (drawer) joint.
         grasp: the geom the jaws close on (the dial, or the handle bar).
-        kind: ``"knob"`` (turned) or ``"drawer"`` (pulled).
+        kind: ``"knob"`` (turned), ``"drawer"`` (pulled) or ``"door"`` (swung).
+        span: a door's bottom and top edges above the floor (None for knobs and drawers).
     """
 
     flag: str
     entity: str
     joint: object
     grasp: object
-    kind: str = "knob"  # "knob" or "drawer"
+    kind: str = "knob"  # "knob", "drawer" or "door"
+    span: tuple[float, float] | None = None  # a door's bottom and top edges above the floor, metres
 
 
 def add_knob(parent, *, name: str, pos, bracket: bool, entity: str, flag: str = "on", free: bool = False) -> Control:
@@ -121,16 +153,48 @@ def add_drawer(parent, *, name: str, front, yaw: float, entity: str, rgba) -> Co
     return Control("open", entity, joint, grasp, kind="drawer")
 
 
+def add_door(
+    parent, *, name: str, front_x: float, width: float, z_range, handle_z: float, entity: str, rgba
+) -> Control:
+    """A door over a fixture's front face (at local ``x = front_x``, ``width`` wide, spanning
+    ``z_range``), hinged at its ``-y`` edge: seen from the room, on the right.
+
+    The joint's positive direction swings the free edge out towards the room. The handle
+    bar stands at the free edge, :data:`HANDLE_STANDOFF` in front of the panel, ``handle_z`` high.
+    """
+    z0, z1 = z_range
+    # The hinge is on the panel's outer face, a panel's thickness outside the fixture's side,
+    # as a cabinet hinge's offset puts it: swung open, the panel's inner edge turns away from
+    # the side and out of the mouth, instead of into them.
+    hinge = parent.add("body", name=name, pos=(front_x + DOOR_GAP + DOOR_THICKNESS, -width / 2 - DOOR_THICKNESS, 0.0))
+    width += DOOR_THICKNESS
+    joint = hinge.add("joint", name=f"{name}_hinge", type="hinge", axis=(0, 0, -1), range=(0.0, DOOR_STOP_RAD),
+                      limited=True, damping=DOOR_DAMPING, frictionloss=DOOR_FRICTIONLOSS, armature=0.05)  # fmt: skip
+    mass = DOOR_AREAL_KG_M2 * width * (z1 - z0)
+    hinge.add("geom", name=f"{name}_panel", type="box", size=(DOOR_THICKNESS / 2, width / 2, (z1 - z0) / 2),
+              pos=(-DOOR_THICKNESS / 2, width / 2, (z0 + z1) / 2), rgba=tuple(rgba), mass=mass)  # fmt: skip
+    hx, hy = HANDLE_STANDOFF, width - DOOR_HANDLE_INSET
+    hinge.add("geom", name=f"{name}_arm", type="box", size=(HANDLE_STANDOFF / 2, 0.008, 0.008),
+              pos=(HANDLE_STANDOFF / 2, hy, handle_z + HANDLE_HALF_HEIGHT - 0.008),
+              rgba=HANDLE_RGBA, mass=0.02)  # fmt: skip
+    grasp = hinge.add("geom", name=f"{name}_handle", type="cylinder", size=(HANDLE_RADIUS, HANDLE_HALF_HEIGHT),
+                      pos=(hx, hy, handle_z), rgba=HANDLE_RGBA, mass=0.05, friction=(1.0, 0.05, 0.001),
+                      condim=4)  # fmt: skip
+    # Fixture frames stand on the floor: the door's heights are its frame's.
+    return Control("open", entity, joint, grasp, kind="door", span=(z0, z1))
+
+
 def control_value(physics, control: Control) -> bool:
-    """Whether a control reads on or open now (a knob turned, a drawer pulled out)."""
+    """Whether a control reads on or open now (a knob turned, a drawer pulled out, a door swung)."""
     q = float(np.ravel(physics.bind(control.joint).qpos)[0])
-    return q > (KNOB_ON_RAD if control.kind == "knob" else DRAWER_OPEN_M)
+    return q > _THRESHOLD[control.kind]
 
 
 def set_control(physics, control: Control, value: bool) -> None:
     """Puts a control at its on/open or off/closed position (the initial state only)."""
-    if control.kind == "knob":
-        q = KNOB_TURN_RAD if value else 0.0
-    else:
-        q = DRAWER_TRAVEL_M if value else 0.0
-    physics.bind(control.joint).qpos = q
+    physics.bind(control.joint).qpos = _WORKED_TO[control.kind] if value else 0.0
+
+
+#: Where each kind of control reads on/open, and where the robot works it to.
+_THRESHOLD = {"knob": KNOB_ON_RAD, "drawer": DRAWER_OPEN_M, "door": DOOR_OPEN_RAD}
+_WORKED_TO = {"knob": KNOB_TURN_RAD, "drawer": DRAWER_TRAVEL_M, "door": DOOR_SWING_RAD}

@@ -11,7 +11,8 @@ class PrimitiveError(Exception):
     Attributes:
         reason: ``"precondition"`` (the world does not allow the verb: nothing held to put,
             nothing of that name within reach) or a divergence reason of a motion that
-            failed (slip, drop, collision, unreachable, timeout, instability).
+            failed (slip, drop, collision, unreachable, timeout, instability; ``blocked``
+            where what stopped it is a closed door, or a door was stopped in its swing).
         detail: what happened, in words.
     """
 

@@ -31,10 +31,12 @@ OBJECT_GAP = 0.07
 
 @dataclasses.dataclass(frozen=True)
 class Footprint:
-    """A place's size on the floor: ``width`` along its front edge, ``depth`` away from it."""
+    """A place's size on the floor: ``width`` along its front edge, ``depth`` away from it, and
+    ``swing``: room kept clear beside its right edge (seen from the room) for a door to swing into."""
 
     width: float
     depth: float
+    swing: float = 0.0
 
 
 @dataclasses.dataclass(frozen=True)
@@ -94,7 +96,7 @@ def ring_layout(footprints: list[Footprint]) -> tuple[list[Placement], float]:
     """
     if not footprints:
         return [], MIN_RING_RADIUS
-    arcs = [f.width + PLACE_GAP for f in footprints]
+    arcs = [f.width + PLACE_GAP + f.swing for f in footprints]
     # A chord of length w at radius r needs an angle of 2 asin(w / 2r); grow r until all fit.
     radius = max(MIN_RING_RADIUS, sum(arcs) / (2 * math.pi))
     while sum(2 * math.asin(min(1.0, a / (2 * radius))) for a in arcs) > 2 * math.pi:
@@ -103,7 +105,8 @@ def ring_layout(footprints: list[Footprint]) -> tuple[list[Placement], float]:
     spare = (2 * math.pi - sum(angles)) / len(angles)
     out, theta = [], 0.0
     for f, ang in zip(footprints, angles, strict=True):
-        mid = theta + ang / 2
+        # A place's right (its -y, towards larger ring angles) keeps its door's room after it.
+        mid = theta + 2 * math.asin(min(1.0, (f.width + PLACE_GAP) / (2 * radius))) / 2
         # The front edge sits on the ring; the footprint extends outwards by its depth.
         r_center = radius + f.depth / 2
         cx, cy = r_center * math.cos(mid), r_center * math.sin(mid)

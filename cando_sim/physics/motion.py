@@ -3,8 +3,8 @@
 Targets are ramped within speed and acceleration limits (a step target slams the fingers
 through small objects and shakes a load loose), and every motion waits for the joints to
 converge or fails with a reason: a *collision* when the robot, or what it carries, presses
-against something, else a *timeout*. Every chunk of steps is checked for *instability*
-and for flimsy supports giving way under their load.
+against something (*blocked* when that is a closed door), else a *timeout*. Every chunk of
+steps is checked for *instability* and for flimsy supports giving way under their load.
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ from cando_sim.physics.regions import region_of
 from cando_sim.physics.robot import LIFT_KP, ROBOT_CONTYPE, Robot, RobotPose
 from cando_sim.scene import label_of
 
-__all__ = ["Servo", "DESCENT_SHORTFALL", "FLAT_HEIGHT"]
+__all__ = ["Servo", "DESCENT_SHORTFALL", "FLAT_HEIGHT", "door_label"]
 
 #: Speed limits of the ramped targets: metres (or radians) per second.
 SPEED = {"x": 0.8, "y": 0.8, "yaw": 2.0, "lift": 0.5, "arm": 0.5, "wrist": 2.5, "pitch": 1.5, "grip": 0.1}
@@ -47,6 +47,11 @@ DESCENT_SHORTFALL = 0.03
 DROP_INTO_MAX = 0.12
 #: A flimsy support gives way under this many times its rated load.
 BUCKLE_MARGIN = 1.2
+
+
+def door_label(entity: str) -> str:
+    """How a door is named in what the robot ran into: ``the door of fridge``."""
+    return f"the door of {label_of(entity)}"
 
 
 class Servo:
@@ -221,8 +226,32 @@ class Servo:
             }
             hit = self.blocker()
             if hit is not None:
-                raise PrimitiveError("collision", f"{hit[0]} ran into {hit[1]}; joints short of their targets: {late}")
+                raise PrimitiveError(self._stopped_by(hit), f"{hit[0]} ran into {hit[1]}; joints short of their "
+                                     f"targets: {late}")  # fmt: skip
             raise PrimitiveError("timeout", f"joints did not reach their targets: {late}")
+
+    def follow(self, path, duration: float, *, until=None) -> bool:
+        """Drives joint targets along ``path`` over ``duration`` seconds, eased in and out.
+
+        ``path(f)`` gives the targets (as :meth:`move` takes them) a fraction ``f`` of the way
+        along: a curve, where :meth:`move` ramps each joint straight. ``until()`` is asked
+        after every chunk of steps; the motion stops there when it answers true.
+
+        Returns:
+            False when ``until`` stopped it, else True.
+        """
+        ctrl = self.physics.data.ctrl
+        dt = self.physics.model.opt.timestep
+        steps = max(1, int(duration / dt))
+        for i in range(0, steps, STEP_CHUNK):
+            f = 0.5 - 0.5 * math.cos(math.pi * min(1.0, (i + STEP_CHUNK) / steps))
+            for k, v in path(f).items():
+                ctrl[self._act[k]] = v
+            self._feed_forward()
+            self.step(STEP_CHUNK)
+            if until is not None and until():
+                return False
+        return True
 
     @staticmethod
     def _ramp_time(joint: str, distance: float, gentle: float) -> float:
@@ -294,9 +323,17 @@ class Servo:
             if hit[1] in (into, place.parent) or hit[1] in resting:
                 return
         where = "" if hit is None else f": {hit[0]} ran into {hit[1]}"
-        raise PrimitiveError("collision", f"the hand stopped {short:.2f} m above its target{where}")
+        reason = "collision" if hit is None else self._stopped_by(hit)
+        raise PrimitiveError(reason, f"the hand stopped {short:.2f} m above its target{where}")
 
     # -- what the robot touches ----------------------------------------------------------
+    def _stopped_by(self, hit: tuple[str, str]) -> str:
+        """The failure of a motion stopped by ``hit``: ``blocked`` by a door, else ``collision``."""
+        return "blocked" if hit[1] in self._door_labels() else "collision"
+
+    def _door_labels(self) -> set[str]:
+        return {door_label(c.entity) for c in self.world.controls.values() if c.kind == "door"}
+
     def blocker(self) -> tuple[str, str] | None:
         """(the hand or the carried thing, what it presses against), the carried thing's first."""
         m, d = self.physics.model, self.physics.data
@@ -304,7 +341,7 @@ class Servo:
         if held is None and self.holding in self.world.places:
             held = self.world.places[self.holding].body
         held_id = self.physics.bind(held).element_id if held is not None else None
-        owners = self._owners()
+        owners = self.owners()
         found = []
         for c in d.contact[: d.ncon]:
             for a, b in ((c.geom1, c.geom2), (c.geom2, c.geom1)):
@@ -322,7 +359,7 @@ class Servo:
         _, mover, other = min(found)
         return mover, other
 
-    def _owners(self) -> dict[int, str]:
+    def owners(self) -> dict[int, str]:
         """Body id -> the object or place it belongs to."""
         if self._owner_cache is None:
             out = {self.physics.bind(b).element_id: label_of(o) for o, b in self.world.objects.items()}
@@ -332,5 +369,8 @@ class Servo:
                                    place.parent or name)  # fmt: skip
                 if place.body is not None:
                     out[self.physics.bind(place.body).element_id] = name
+            for c in self.world.controls.values():
+                if c.kind == "door":
+                    out[self.physics.bind(c.joint.parent).element_id] = door_label(c.entity)
             self._owner_cache = out
         return self._owner_cache

@@ -10,7 +10,7 @@ table of verbs). The :class:`Controller` assembles three layers:
 * :mod:`.verbs`: one module per verb, each checking its physical preconditions first.
 
 A primitive that cannot be carried out raises :class:`PrimitiveError` with a reason
-(precondition, slip, drop, collision, unreachable, timeout, instability); the runner
+(precondition, slip, drop, collision, blocked, unreachable, timeout, instability); the runner
 turns it into a verdict, never a crash.
 """
 

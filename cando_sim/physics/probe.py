@@ -24,6 +24,7 @@ import math
 
 import numpy as np
 
+from cando_sim.physics.controls import DOOR_OPEN_RAD, DRAWER_OPEN_M, KNOB_ON_RAD, control_value
 from cando_sim.physics.judge import _Scan, face_of, read_state
 from cando_sim.physics.mj import mujoco
 from cando_sim.physics.version import PHYSICS_VERSION
@@ -164,7 +165,8 @@ def judge_placed(world, placements: list[Placement], *, static: bool = False) ->
 
     Returns the ``cando judge --json`` document:
     ``{"physics_version", "static", "objects": {id: {"location", "reason"}}, "props": {...},
-    "locations": {...}}``; a prop on its own stand is in no location (as symbolically).
+    "locations": {...}, "controls": {...}}``; a prop on its own stand is in no location (as
+    symbolically), and every control is read from its joint (:func:`describe_controls`).
     """
     physics = world.physics()
     world.run(physics, PRE_SETTLE_S)
@@ -179,4 +181,23 @@ def judge_placed(world, placements: list[Placement], *, static: bool = False) ->
         "objects": {o: {"location": state.location_of(o), "reason": state.reasons.get(o, "")} for o in world.objects},
         "props": {p: {"location": state.location_of(p), "reason": state.reasons.get(p, "")} for p in _props(world)},
         "locations": describe_locations(world, physics),
+        "controls": describe_controls(world, physics),
     }
+
+
+def describe_controls(world, physics) -> dict:
+    """Every knob, drawer and door as read now: ``{"open(fridge)": {"kind", "position", "unit",
+    "reads", "threshold"}}``, its position in degrees (knobs, doors) or metres (drawers)."""
+    out = {}
+    for (flag, entity), control in world.controls.items():
+        q = float(np.ravel(physics.bind(control.joint).qpos)[0])
+        angular = control.kind != "drawer"
+        threshold = {"knob": KNOB_ON_RAD, "drawer": DRAWER_OPEN_M, "door": DOOR_OPEN_RAD}[control.kind]
+        out[f"{flag}({entity})"] = {
+            "kind": control.kind,
+            "position": round(math.degrees(q) if angular else q, 3),
+            "unit": "deg" if angular else "m",
+            "threshold": round(math.degrees(threshold) if angular else threshold, 3),
+            "reads": control_value(physics, control),
+        }
+    return out

@@ -107,6 +107,7 @@ class Robot:
         )  # fmt: skip
         carriage.add("geom", name="carriage", type="box", size=(0.05, 0.05, 0.04), material=accent, mass=1)
         arm = carriage.add("body", name="arm", pos=(0, 0, 0), gravcomp=1)
+        self._navigating = (base, carriage, arm)
         self.arm = arm.add("joint", name="arm", type="slide", axis=(1, 0, 0), range=ARM_RANGE, damping=200,
                            limited=True)  # fmt: skip
         arm.add("geom", name="arm", type="box", size=(0.2, 0.02, 0.015), pos=(-0.1, 0, 0), material=grey, mass=1)
@@ -175,6 +176,11 @@ class Robot:
         self.mjcf_model = m
 
     # -- poses ---------------------------------------------------------------------------
+    def navigating_bodies(self) -> tuple:
+        """The bodies that move with the base and the beam, not the hand: the base (with its
+        mast), the lift carriage and the telescoping beam."""
+        return self._navigating
+
     def home_pose(self) -> RobotPose:
         """Arm retracted and raised, jaws open: clear of every fixture at the ring's centre."""
         lift = min(HOME_LIFT, self.lift_range[1]) - BASE_HEIGHT

@@ -23,6 +23,13 @@ number is never compared across physics that judged differently. History:
   ``out_of_reach``); masses are the catalogue's with no cap (a prop's too); support heights
   are never cut down to 1.1 m; wall-mounted cupboards (``mount_height_m``) are built at
   their height, open at the front.
+* 6: physical doors: a fixture that opens at its front (a container whose articulation is
+  a ``door``: a fridge, a cupboard, a pantry; an appliance with a door and a ``cavity_m``) is
+  a cavity behind a hinged door that collides with what the hand carries (``blocked``);
+  ``open``/``close`` swing it by its handle, the robot walking round the hinge, or push it
+  shut with a full hand; the verdict reads its hinge (``DOOR_OPEN_RAD``); a heater with a
+  door does not run open; the ring keeps room for a door's swing; a hand under a roof or a
+  shelf rises as high as the room there allows.
 """
 
-PHYSICS_VERSION = 5
+PHYSICS_VERSION = 6

@@ -274,8 +274,8 @@ class Workspace:
 
         From above where there is room: the fingertips clear ``clear_z`` (the tallest thing
         under the hand's path) and a bin's walls, and a carried thing that hangs ``below``
-        the fingertips clears them too. Under a shelf there is no room above, so
-        the hand comes in from the side, just above its grasp height.
+        the fingertips clears them too. Under a shelf or a cavity's roof, only as high as
+        the room there allows: the hand comes in from the front.
 
         Raises:
             PrimitiveError: ``unreachable`` when the lift cannot go that high.
@@ -286,12 +286,15 @@ class Workspace:
         if place.body is not None:
             # A prop's walls move with it: clear them where the prop stands now.
             rim = float(self.physics.bind(place.body).xpos[2]) + (place.rim_z or 0.0)
+        if place.ceiling_z is not None:
+            rim = None  # a cavity's walls reach its roof: it is entered from the front, not over them
         tips = max(z for z in (clear_z, rim) if z is not None) if (clear_z or rim) else None
         if tips is not None:
             over = tips + below + RIM_CLEARANCE + FINGER_LENGTH - BASE_HEIGHT
-            room = place.ceiling_z is None or over + BASE_HEIGHT + HAND_HEIGHT <= place.ceiling_z
-            if room:
-                hover = max(hover, over)
+            if place.ceiling_z is not None:
+                # Under a roof or a shelf, as high as the room there allows.
+                over = min(over, place.ceiling_z - HAND_HEIGHT - CEILING_CLEARANCE - BASE_HEIGHT)
+            hover = max(hover, over)
         return self.bounded(hover)
 
     def below_ceiling(self, lift: float, need: float | None = None) -> float:

@@ -24,7 +24,15 @@ import numpy as np
 import trimesh
 
 from cando_sim.physics import catalog as cat
-from cando_sim.physics.controls import Control, add_drawer, add_knob, set_control
+from cando_sim.physics.controls import (
+    DOOR_PASSING_M,
+    DOOR_SWING_RAD,
+    Control,
+    add_door,
+    add_drawer,
+    add_knob,
+    set_control,
+)
 from cando_sim.physics.dimensions import (
     ARENA_MARGIN,
     BIN_FLOOR_HALF,
@@ -121,6 +129,16 @@ TIMESTEP_S = 0.002
 START_NOISE_POS, START_NOISE_YAW = 0.01, math.radians(10)
 #: A wall cupboard's latch sits this far below its bottom, on the panel under it, metres.
 CONTROL_BELOW_MOUNT = 0.1
+#: A door's handle bar is this high, metres, where its door spans that height: a fridge's
+#: handle is at 1.0–1.2 m, and operable parts of a kitchen stay below 1.22 m [ADA 308.2].
+DOOR_HANDLE_Z = 1.0
+#: ...and at least this far inside its door's bottom or top edge (a wall cupboard's handle is
+#: near its bottom edge, a base cabinet's near its top), metres.
+DOOR_HANDLE_EDGE = 0.08
+#: Room kept clear beyond a door's swing, for the hand going round it, metres.
+DOOR_ROOM_MARGIN = 0.1
+#: A door's bottom edge stays this far above the floor, metres.
+DOOR_FLOOR_GAP = 0.01
 #: No object is lighter than this, kilograms: a numerical floor (a sheet of paper), never a cap.
 MIN_MASS_KG = 0.02
 #: An object heavier than this stands fixed where it is: a person would not move it, kilograms.
@@ -358,6 +376,14 @@ class _WorldBuilder:
         self._build_controls()
         robot = Robot(self.profile)
         self.root.attach(robot.mjcf_model)
+        # The base's navigation is not simulated: it glides through furniture, as the ring
+        # layout keeps its paths clear. A door swung open stands out into the room, so the
+        # mast and the telescoping beam pass it as the base passes furniture; the hand, and
+        # whatever it carries, are stopped by it.
+        for control in self.controls.values():
+            if control.kind == "door":
+                for body in robot.navigating_bodies():
+                    self.root.contact.add("exclude", body1=control.joint.parent, body2=body)
         if any(p.magnet is not None for p in self.places.values()):
             # Soft contacts let a thing held only by friction creep down a vertical face; the
             # noslip pass removes that creep (it costs, so only where a magnet holds things).
@@ -412,7 +438,11 @@ class _WorldBuilder:
         # Long things lie with their long side along the front edge, inside the reachable strip.
         self.turned = {o: h[0] > h[1] for o, h in self.obj_half.items()}
         self.footprint_of = {o: ((h[0], h[1]) if self.turned[o] else (h[1], h[0])) for o, h in self.obj_half.items()}
-        self.loc_specs = {loc: _mounted(self._spec_of(loc, "location")) for loc in scene.locations}
+        self.loc_specs = {loc: self._spec_of(loc, "location") for loc in scene.locations}
+        self.loc_specs = {
+            loc: spec if loc in scene.portable else _front_opening(spec) for loc, spec in self.loc_specs.items()
+        }
+
         # A nested place (a tray on the counter) stands in its holder's row, as an object
         # would, and no stand of its own; a place the goal puts somewhere takes room there.
         self.nested = dict(scene.initial.placed)
@@ -450,8 +480,8 @@ class _WorldBuilder:
         self.stands = [loc for loc in scene.locations if loc in scene.portable and loc not in self.nested]
         self.ring_places = fixtures + list(self.shelves) + self.stands
         self.footprints = (
-            [self._fixture_footprint(loc) for loc in fixtures]
-            + [self._shelf_footprint(parent) for parent in self.shelves]
+            [self._with_door_room(loc, self._fixture_footprint(loc)) for loc in fixtures]
+            + [self._with_door_room(parent, self._shelf_footprint(parent)) for parent in self.shelves]
             + [self._stand_footprint(loc) for loc in self.stands]
         )
 
@@ -490,6 +520,16 @@ class _WorldBuilder:
             # A wall strip: its length runs along the front, on a shallow wall panel.
             width, depth = max(2 * half[0], self._needed_width(loc) + FIXTURE_MARGIN), STRIP_PANEL_DEPTH
         return Footprint(width=width, depth=depth)
+
+    def _with_door_room(self, loc: str, fp: Footprint) -> Footprint:
+        """``fp`` with room beside it for its door's swing, where it has one (:func:`.add_door`):
+        a door swung to DOOR_SWING_RAD leans out past its hinge, and the hand goes round its
+        free edge DOOR_PASSING_M beyond it."""
+        spec = self._location_spec(loc)
+        if spec.articulation != "door" or not (spec.attributes.get("cavity_m") or loc in self.shelves):
+            return fp
+        lean = max(0.0, -math.cos(DOOR_SWING_RAD))
+        return dataclasses.replace(fp, swing=(fp.width + DOOR_PASSING_M) * lean + DOOR_ROOM_MARGIN)
 
     def _shelf_footprint(self, parent: str) -> Footprint:
         """A shelf fixture's footprint: a column (or two, left and right) as wide as its widest shelf."""
@@ -561,6 +601,7 @@ class _WorldBuilder:
         wb = self.root.worldbody
         self.places: dict[str, Place] = {}
         self.frames: dict[str, tuple] = {}  # ring place -> (frame body, footprint, height of its controls)
+        self.fronts: dict[str, tuple[float, float]] = {}  # a fixture open at its front -> its face's (bottom, top)
         for loc, placement, fp in self.layout:
             spec = self._location_spec(loc)
             frame = wb.add("body", name=f"place_{len(self.places)}", pos=(*placement.center, 0),
@@ -576,11 +617,16 @@ class _WorldBuilder:
                 held = [o for x in locs for o in self.contents[x] + self.goal_contents[x]]
                 tallest = max((2 * self.obj_half[o][2] for o in held), default=0.0)
                 specs = {x: self.loc_specs[x] for x in locs}
-                self.places.update(_build_shelves(frame, loc, spec, locs, specs, placement, fp, tallest))
+                shelves, height = _build_shelves(frame, loc, spec, locs, specs, placement, fp, tallest)
+                self.places.update(shelves)
                 self.frames[loc] = (frame, fp, CONTROL_SHELF_Z)
+                self.fronts[loc] = (0.0, height)
             else:
                 self.places[loc] = _build_fixture(frame, loc, spec, spec.kind, placement, fp)
                 self.frames[loc] = (frame, fp, _control_height(spec, spec.kind))
+                if spec.attributes.get("cavity_m"):
+                    base = float(spec.attributes.get("mount_height_m", 0.0)) if spec.attributes.get("mounted") else 0.0
+                    self.fronts[loc] = (base, _support_height(spec))
 
     # -- 5. objects -------------------------------------------------------------------
 
@@ -681,6 +727,15 @@ class _WorldBuilder:
                 flags += [f for f in _needed_controls(self.scene, shelf, self.loc_specs[shelf]) if f not in flags]
         if z is None or not flags:
             return
+        if "open" in flags and spec.articulation == "door" and loc in self.fronts:
+            # A fixture open at its front closes it with a door over the whole face.
+            z0, z1 = self.fronts[loc]
+            z0 = max(z0, DOOR_FLOOR_GAP)  # a door clears the floor it swings over
+            handle_z = float(np.clip(DOOR_HANDLE_Z, z0 + DOOR_HANDLE_EDGE, z1 - DOOR_HANDLE_EDGE))
+            self.controls[("open", loc)] = add_door(frame, name=next(names), front_x=fp.depth / 2, width=fp.width,
+                                                    z_range=(z0, z1), handle_z=handle_z, entity=loc,
+                                                    rgba=_rgba(spec))  # fmt: skip
+            flags = [f for f in flags if f != "open"]
         if spec.attributes.get("cavity_m") and not spec.attributes.get("mounted"):
             # The front is the cavity's mouth: dials on top instead, a latch for the door.
             for i, flag in enumerate(flags):
@@ -757,15 +812,32 @@ def _support_height(spec) -> float:
     return top + float(spec.attributes.get("mount_height_m", 0.0)) if spec.attributes.get("mounted") else top
 
 
-def _mounted(spec):
-    """A wall-mounted cupboard (a container with ``mount_height_m``): a cavity open at the front
-    whose top is its mount height plus its height, as an appliance's cavity is built."""
+def _front_opening(spec):
+    """A fixture that opens at its front, built as a cavity (:func:`_build_cavity`).
+
+    A wall-mounted cupboard (a container with ``mount_height_m``) is a cavity whose top is its
+    mount height plus its height. A container whose catalogue articulation is a ``door`` (a
+    fridge, a cupboard, a pantry) opens at its front as a real one does, not at its top: a
+    cavity as big as its inside, behind a door (:func:`.add_door`). So does an appliance with
+    a door whose catalogue gives its ``cavity_m`` (a toaster oven, a washing machine). Others
+    are as the catalogue builds them.
+    """
     attrs = spec.attributes
-    if spec.kind != "container" or attrs.get("mount_height_m") is None or attrs.get("cavity_m"):
+    mounted = spec.kind == "container" and attrs.get("mount_height_m") is not None
+    # An appliance opens at its front only where the catalogue sizes its cavity: this hand
+    # reaches in from above, and a microwave's 21 cm inside has no room for it.
+    door = spec.articulation == "door" and (
+        spec.kind == "container" or (spec.kind == "appliance" and attrs.get("cavity_m") is not None)
+    )
+    if not (mounted or door) or (attrs.get("cavity_m") and not door):
         return spec
     ex = spec.extents
     inner = [max(ex[0] - 2 * CAVITY_WALL, 0.05), max(ex[1] - 2 * CAVITY_WALL, 0.05), max(ex[2] - 2 * CAVITY_WALL, 0.05)]
-    return dataclasses.replace(spec, attributes={**attrs, "cavity_m": inner, "mounted": True})
+    # A cavity the catalogue does not size (or lets grow) fills its fixture, however wide the
+    # contents make it.
+    whole = not attrs.get("cavity_m") or bool(attrs.get("cavity_grows"))
+    more = {"cavity_m": attrs.get("cavity_m") or inner, "mounted": mounted, "whole": whole}
+    return dataclasses.replace(spec, attributes={**attrs, **more})
 
 
 def _control_height(spec, kind: str) -> float | None:
@@ -947,7 +1019,7 @@ def _build_cavity(frame, loc: str, spec, kind: str, placement: Placement, fp: Fo
     rgba = _rgba(spec)
     depth, width = fp.depth, fp.width
     cx, cy, cz = (float(v) for v in spec.attributes["cavity_m"])
-    if spec.attributes.get("mounted"):
+    if spec.attributes.get("whole"):
         cx, cy = depth, width  # a cupboard is all cavity inside its shell, as wide as what it holds
     cx, cy = min(cx, depth - 2 * CAVITY_WALL), min(cy, width - 2 * CAVITY_WALL)
     floor = max(CAVITY_WALL, height - cz - CAVITY_WALL)
@@ -1041,6 +1113,8 @@ def _build_shelves(
 ):
     """A shelf fixture (a fridge with its floors as locations): open at the front, shelves inside.
 
+    Returns its places (each shelf's, and the fixture's own) and its height, metres.
+
     Level 1 is the top shelf, as the release counts; ``left``/``right`` split it into columns.
     Shelves are spaced for the tallest thing on them plus the hand that reaches over it.
     """
@@ -1097,4 +1171,4 @@ def _build_shelves(
                             face=_region_from_local(placement, (0, 0, SHELF_BOTTOM + board),
                                                     (depth / 2 - wall, inner - SHELF_SIDE_INSET,
                                                      spacing - SHELF_HEADROOM_GAP)))  # fmt: skip
-    return out
+    return out, height

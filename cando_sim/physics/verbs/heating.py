@@ -24,14 +24,18 @@ def set_timer(ctrl: Controller) -> None:
     """Switches on the heater the robot stands at, on a timer that switches it off after a wait.
 
     Raises:
-        PrimitiveError: ``precondition`` when the robot stands at no heater with a switch;
-            a motion's reason when its knob cannot be turned.
+        PrimitiveError: ``precondition`` when the robot stands at no heater with a switch,
+            or at one whose door is open; a motion's reason when its knob cannot be turned.
     """
     at = ctrl.at
     if at is None:
         raise PrimitiveError("precondition", "set needs a heater with a switch: the robot is at no place")
     if at not in ctrl.world.scene.heaters or ctrl.world.control("on", at) is None:
         raise PrimitiveError("precondition", f"set needs a heater with a switch; {at} is not one")
+    door = ctrl.world.control("open", at)
+    if door is not None and door.kind == "door" and control_value(ctrl.physics, door):
+        # A microwave's or an oven's door switch keeps it off while its door is open.
+        raise PrimitiveError("precondition", f"{at} does not run with its door open")
     ctrl.operate(at, "on", True)
     ctrl.facts.timers.add(at)
 

@@ -86,9 +86,10 @@ def put(ctrl: Controller, name: str) -> None:
     lift_at = support + bottom_offset + RELEASE_HEIGHT + hang + FINGER_LENGTH / 2 - BASE_HEIGHT
     walls = _walls(ctrl, region)
     wide = max(fingers) > walls[0] if place.round else fingers[0] > walls[0] or fingers[1] > walls[1]
-    if place.rim_z is not None and wide:
+    if place.rim_z is not None and wide and place.ceiling_z is None:
         # The open jaws do not fit inside the walls (a portion of rice in a bowl): let go
-        # with the fingertips just over the rim rather than wedge them in.
+        # with the fingertips just over the rim rather than wedge them in. (A cavity's
+        # walls reach its roof: there is no rim over them to let go from.)
         rim = place.rim_z if place.body is None else float(physics.bind(place.body).xpos[2]) + place.rim_z
         lift_at = max(lift_at, rim + RIM_CLEARANCE + FINGER_LENGTH - BASE_HEIGHT)
     wrist_z = lift_at + BASE_HEIGHT
