@@ -29,7 +29,7 @@ number is never compared across physics that judged differently. History:
   ``open``/``close`` swing it by its handle, the robot walking round the hinge, or push it
   shut with a full hand; the verdict reads its hinge (``DOOR_OPEN_RAD``); a heater with a
   door does not run open; the ring keeps room for a door's swing; a hand under a roof or a
-  shelf rises as high as the room there allows.
+  shelf rises as high as the room there allows; every catalogue thing's mass is its cited one.
 """
 
 PHYSICS_VERSION = 6
