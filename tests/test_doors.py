@@ -136,10 +136,10 @@ def test_a_door_that_cannot_swing_fails_with_what_stopped_it(fridge_scene):
     assert not control_value(physics, door)
 
 
-def test_every_front_opening_fixture_in_the_catalogue_gets_a_door():
-    places = ("fridge", "cabinet", "medicine cabinet", "washing machine", "small toaster oven", "table")
-    scene = Scene(
-        id="builtin/test_doors",
+def _empty_places(places: tuple[str, ...]) -> Scene:
+    """A scene of empty places and nothing else."""
+    return Scene(
+        id="builtin/test_places",
         category=Category.COMMONSENSE,
         aspect="test",
         instruction="test",
@@ -148,7 +148,11 @@ def test_every_front_opening_fixture_in_the_catalogue_gets_a_door():
         initial=State({p: () for p in places}),
         goal=Goal({p: () for p in places}),
     )
-    world = build_world(scene, seed=0)
+
+
+def test_every_front_opening_fixture_in_the_catalogue_gets_a_door():
+    places = ("fridge", "cabinet", "medicine cabinet", "washing machine", "small toaster oven", "table")
+    world = build_world(_empty_places(places), seed=0)
     physics = world.physics()
     for loc in places[:-1]:
         door = world.control("open", loc)
@@ -165,17 +169,7 @@ def test_every_front_opening_fixture_in_the_catalogue_gets_a_door():
 def test_a_microwave_keeps_its_drawer_token_as_this_hand_has_no_room_inside():
     # A 25 l microwave is 21 cm high inside; the hand reaches in from above (see catalog.yaml).
     places = ("microwave", "oven")
-    scene = Scene(
-        id="builtin/test_blocks",
-        category=Category.COMMONSENSE,
-        aspect="test",
-        instruction="test",
-        locations=places,
-        objects=(),
-        initial=State({p: () for p in places}),
-        goal=Goal({p: () for p in places}),
-    )
-    world = build_world(scene, seed=0)
+    world = build_world(_empty_places(places), seed=0)
     assert {world.control("open", p).kind for p in places} == {"drawer"}
 
 

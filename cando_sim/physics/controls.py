@@ -42,6 +42,7 @@ __all__ = [
     "KNOB_TURN_RAD",
     "DOOR_OPEN_RAD",
     "DOOR_SWING_RAD",
+    "THRESHOLD",
 ]
 
 #: A knob reads on past this angle, radians; the robot turns it to :data:`KNOB_TURN_RAD`.
@@ -187,7 +188,7 @@ def add_door(
 def control_value(physics, control: Control) -> bool:
     """Whether a control reads on or open now (a knob turned, a drawer pulled out, a door swung)."""
     q = float(np.ravel(physics.bind(control.joint).qpos)[0])
-    return q > _THRESHOLD[control.kind]
+    return q > THRESHOLD[control.kind]
 
 
 def set_control(physics, control: Control, value: bool) -> None:
@@ -195,6 +196,7 @@ def set_control(physics, control: Control, value: bool) -> None:
     physics.bind(control.joint).qpos = _WORKED_TO[control.kind] if value else 0.0
 
 
-#: Where each kind of control reads on/open, and where the robot works it to.
-_THRESHOLD = {"knob": KNOB_ON_RAD, "drawer": DRAWER_OPEN_M, "door": DOOR_OPEN_RAD}
+#: Where each kind of control reads on/open (radians, or metres for a drawer), and where the
+#: robot works it to.
+THRESHOLD = {"knob": KNOB_ON_RAD, "drawer": DRAWER_OPEN_M, "door": DOOR_OPEN_RAD}
 _WORKED_TO = {"knob": KNOB_TURN_RAD, "drawer": DRAWER_TRAVEL_M, "door": DOOR_SWING_RAD}

@@ -106,7 +106,7 @@ def ring_layout(footprints: list[Footprint]) -> tuple[list[Placement], float]:
     out, theta = [], 0.0
     for f, ang in zip(footprints, angles, strict=True):
         # A place's right (its -y, towards larger ring angles) keeps its door's room after it.
-        mid = theta + 2 * math.asin(min(1.0, (f.width + PLACE_GAP) / (2 * radius))) / 2
+        mid = theta + math.asin(min(1.0, (f.width + PLACE_GAP) / (2 * radius)))
         # The front edge sits on the ring; the footprint extends outwards by its depth.
         r_center = radius + f.depth / 2
         cx, cy = r_center * math.cos(mid), r_center * math.sin(mid)

@@ -24,7 +24,7 @@ import math
 
 import numpy as np
 
-from cando_sim.physics.controls import DOOR_OPEN_RAD, DRAWER_OPEN_M, KNOB_ON_RAD, control_value
+from cando_sim.physics.controls import THRESHOLD, control_value
 from cando_sim.physics.judge import _Scan, face_of, read_state
 from cando_sim.physics.mj import mujoco
 from cando_sim.physics.version import PHYSICS_VERSION
@@ -192,7 +192,7 @@ def describe_controls(world, physics) -> dict:
     for (flag, entity), control in world.controls.items():
         q = float(np.ravel(physics.bind(control.joint).qpos)[0])
         angular = control.kind != "drawer"
-        threshold = {"knob": KNOB_ON_RAD, "drawer": DRAWER_OPEN_M, "door": DOOR_OPEN_RAD}[control.kind]
+        threshold = THRESHOLD[control.kind]
         out[f"{flag}({entity})"] = {
             "kind": control.kind,
             "position": round(math.degrees(q) if angular else q, 3),

@@ -48,6 +48,7 @@ LIFT_RANGE = (0.05, 2.45)  # metres above the floor: the hand comes in from abov
 ARM_RANGE = (0.0, 0.78)  # telescoping extension, metres
 FINGER_RANGE = (0.0, 0.25)  # each finger's opening from the centre line, metres: a cushion or a pan fits
 FINGER_LENGTH = 0.18  # metres: long enough to reach into boxes and bins past their rims
+FINGER_HALF_DEPTH = 0.012  # a finger's half size along the approach, metres
 HOME_LIFT = 1.0  # gripper carriage height at home, metres above the floor
 GRIP_FORCE_N = 20.0  # force limit of the grip actuator, newtons
 PAD_FRICTION = (2.0, 0.05, 0.002)  # higher than any object: MuJoCo combines friction with max
@@ -140,10 +141,10 @@ class Robot:
             j = f.add("joint", name=f"finger_{side}", type="slide", axis=(0, sign, 0), range=self.finger_range,
                       damping=5, limited=True, armature=0.2)  # fmt: skip
             # The finger stops short of the pad's tip, so a pinch at the support is made by the pad.
-            f.add("geom", name=f"finger_{side}", type="box", size=(0.012, 0.006, FINGER_LENGTH / 2 - 0.004),
+            f.add("geom", name=f"finger_{side}", type="box", size=(FINGER_HALF_DEPTH, 0.006, FINGER_LENGTH / 2 - 0.004),
                   pos=(0, sign * 0.009, -FINGER_LENGTH / 2 + 0.004), material=grey, mass=0.05)  # fmt: skip
             # Pads run down to the fingertips, so flat things (a phone, a fork) can be pinched.
-            f.add("geom", name=f"pad_{side}", type="box", size=(0.012, 0.003, FINGER_LENGTH / 2),
+            f.add("geom", name=f"pad_{side}", type="box", size=(FINGER_HALF_DEPTH, 0.003, FINGER_LENGTH / 2),
                   pos=(0, 0, -FINGER_LENGTH / 2), friction=PAD_FRICTION, condim=4, solimp=PAD_SOLIMP,
                   material=accent, mass=0.01)  # fmt: skip
             self.fingers.append(j)

@@ -292,8 +292,7 @@ class Workspace:
         if tips is not None:
             over = tips + below + RIM_CLEARANCE + FINGER_LENGTH - BASE_HEIGHT
             if place.ceiling_z is not None:
-                # Under a roof or a shelf, as high as the room there allows.
-                over = min(over, place.ceiling_z - HAND_HEIGHT - CEILING_CLEARANCE - BASE_HEIGHT)
+                over = min(over, _under_ceiling(place.ceiling_z))  # as high as the room there allows
             hover = max(hover, over)
         return self.bounded(hover)
 
@@ -310,7 +309,7 @@ class Workspace:
         ceiling = self.world.places[self.at].ceiling_z
         if ceiling is None:
             return lift
-        cap = ceiling - HAND_HEIGHT - CEILING_CLEARANCE - BASE_HEIGHT
+        cap = _under_ceiling(ceiling)
         if need is not None and cap < need - DESCENT_SHORTFALL:
             raise PrimitiveError("unreachable", f"no room for the hand under {self.at}: it would have to go "
                                  f"{need - cap:.2f} m higher than the space allows")  # fmt: skip
@@ -330,3 +329,8 @@ class Workspace:
         if not lo - BASE_HEIGHT <= lift <= hi - BASE_HEIGHT:
             raise PrimitiveError("unreachable", f"the hand would need to be at {lift + BASE_HEIGHT:.2f} m")
         return lift
+
+
+def _under_ceiling(ceiling_z: float) -> float:
+    """The highest lift target that keeps the hand under a ceiling ``ceiling_z`` high, metres."""
+    return ceiling_z - HAND_HEIGHT - CEILING_CLEARANCE - BASE_HEIGHT

@@ -438,10 +438,8 @@ class _WorldBuilder:
         # Long things lie with their long side along the front edge, inside the reachable strip.
         self.turned = {o: h[0] > h[1] for o, h in self.obj_half.items()}
         self.footprint_of = {o: ((h[0], h[1]) if self.turned[o] else (h[1], h[0])) for o, h in self.obj_half.items()}
-        self.loc_specs = {loc: self._spec_of(loc, "location") for loc in scene.locations}
-        self.loc_specs = {
-            loc: spec if loc in scene.portable else _front_opening(spec) for loc, spec in self.loc_specs.items()
-        }
+        specs = {loc: self._spec_of(loc, "location") for loc in scene.locations}
+        self.loc_specs = {loc: s if loc in scene.portable else _front_opening(s) for loc, s in specs.items()}
 
         # A nested place (a tray on the counter) stands in its holder's row, as an object
         # would, and no stand of its own; a place the goal puts somewhere takes room there.
@@ -625,8 +623,7 @@ class _WorldBuilder:
                 self.places[loc] = _build_fixture(frame, loc, spec, spec.kind, placement, fp)
                 self.frames[loc] = (frame, fp, _control_height(spec, spec.kind))
                 if spec.attributes.get("cavity_m"):
-                    base = float(spec.attributes.get("mount_height_m", 0.0)) if spec.attributes.get("mounted") else 0.0
-                    self.fronts[loc] = (base, _support_height(spec))
+                    self.fronts[loc] = (_mount_base(spec), _support_height(spec))
 
     # -- 5. objects -------------------------------------------------------------------
 
@@ -809,7 +806,12 @@ def _support_height(spec) -> float:
     (a wall-mounted one's above its ``mount_height_m``). Never lowered: a place too high for the
     robot is its ``out_of_reach`` (:mod:`.limits`)."""
     top = float(spec.attributes.get("support_height_m", 2 * _half(spec)[2]))
-    return top + float(spec.attributes.get("mount_height_m", 0.0)) if spec.attributes.get("mounted") else top
+    return top + _mount_base(spec)
+
+
+def _mount_base(spec) -> float:
+    """Height of a wall-mounted cupboard's bottom above the floor (0 for what stands on it), metres."""
+    return float(spec.attributes.get("mount_height_m", 0.0)) if spec.attributes.get("mounted") else 0.0
 
 
 def _front_opening(spec):
@@ -1025,7 +1027,7 @@ def _build_cavity(frame, loc: str, spec, kind: str, placement: Placement, fp: Fo
     floor = max(CAVITY_WALL, height - cz - CAVITY_WALL)
     front = depth / 2  # the cavity opens on the front face, at local +x
     # A wall-mounted cupboard's shell starts at its mount height, a wall panel behind and below it.
-    base = float(spec.attributes.get("mount_height_m", 0.0)) if spec.attributes.get("mounted") else 0.0
+    base = _mount_base(spec)
     if base > 0:
         frame.add("geom", name=f"{frame.name}_wall", type="box", size=(CAVITY_WALL / 2, width / 2, height / 2),
                   pos=(-depth / 2 - CAVITY_WALL / 2, 0, height / 2), rgba=WALL_RGBA)  # fmt: skip

@@ -29,7 +29,7 @@ from cando_sim.physics.controls import (
     control_value,
 )
 from cando_sim.physics.errors import PrimitiveError
-from cando_sim.physics.robot import ARM_RANGE, BASE_HEIGHT, FINGER_LENGTH, ROBOT_CONTYPE
+from cando_sim.physics.robot import ARM_RANGE, BASE_HEIGHT, FINGER_HALF_DEPTH, FINGER_LENGTH, ROBOT_CONTYPE
 from cando_sim.physics.workspace import HOVER, JAW_MARGIN, RIM_CLEARANCE
 from cando_sim.scene import label_of
 
@@ -52,8 +52,6 @@ PUSH_GAP, PUSH_PRESS = 0.03, 0.05
 #: A full hand pushes a door this far inside its free edge, and this far above or below its
 #: handle bar (so it passes the bar), and at least this far inside its top and bottom, metres.
 PUSH_INSET, PUSH_OFF_HANDLE, PUSH_EDGE = 0.12, 0.15, 0.05
-#: Half the depth of a closed finger along the approach, metres (a push with an empty hand).
-FINGER_HALF_DEPTH = 0.012
 #: A door this far behind the hand's arc has stopped following it, radians.
 SWING_LAG = math.radians(10)
 #: The base stands this far in front of a door's handle while it swings the door, metres.
@@ -195,19 +193,24 @@ def _round_the_door(ctrl: Controller, control, *, then_out: float = 0.0) -> None
     """Takes the base (the hand retracted over it) past the door's free edge, on its line;
     then ``then_out`` metres out from the door's handle side, square to it, so that what the
     hand holds clears the free edge on the way to the door's face."""
-    physics = ctrl.physics
-    hinge = np.array(physics.bind(control.joint).xanchor)[:2]
-    handle = np.array(physics.bind(control.grasp).xpos)[:2]
     # Along the door's own line, past its free edge: from there both its sides are open.
-    along = np.array(physics.bind(control.joint.parent).xmat).reshape(3, 3)[:2, 1]  # hinge -> free edge
-    along /= np.linalg.norm(along)
-    width = float(np.dot(handle - hinge, along)) + DOOR_HANDLE_INSET
-    end = hinge + along * (width + DOOR_PASSING_M)
+    end = _past_free_edge(ctrl, control)
     ctrl.servo.move(arm=ctrl.space.stowed_arm())  # what the hand holds kept clear of the mast
     ctrl.servo.move(x=float(end[0]), y=float(end[1]))
     if then_out:
         out = end + _door_normal(ctrl, control) * then_out
         ctrl.servo.move(x=float(out[0]), y=float(out[1]))
+
+
+def _past_free_edge(ctrl: Controller, control) -> np.ndarray:
+    """The point on a door's line DOOR_PASSING_M beyond its free edge, as it is swung now."""
+    physics = ctrl.physics
+    hinge = np.array(physics.bind(control.joint).xanchor)[:2]
+    handle = np.array(physics.bind(control.grasp).xpos)[:2]
+    along = np.array(physics.bind(control.joint.parent).xmat).reshape(3, 3)[:2, 1]  # hinge -> free edge
+    along /= np.linalg.norm(along)
+    width = float(np.dot(handle - hinge, along)) + DOOR_HANDLE_INSET
+    return hinge + along * (width + DOOR_PASSING_M)
 
 
 def _door_stopped_by(ctrl: Controller, control) -> str | None:
@@ -300,13 +303,11 @@ def _push_shut(ctrl: Controller, control, entity: str) -> None:
     half = max(spec.extents[:2]) / 2 if spec is not None else 0.05
     # The hand pushes with whichever sticks out further from the grip: a finger or the load.
     ahead = max(FINGER_HALF_DEPTH, float(np.linalg.norm(centre[:2] - grip[:2])) + half)
-    hinge = np.array(joint.xanchor)[:2]
     out = _door_normal(ctrl, control)
-    along = np.array(physics.bind(control.joint.parent).xmat).reshape(3, 3)[:2, 1]  # hinge -> free edge
-    along /= np.linalg.norm(along)
-    width = float(np.dot(handle[:2] - hinge, along)) + DOOR_HANDLE_INSET
     clear = out * (ahead + PUSH_GAP)  # the grip's offset from the face, the load just clear of it
-    stand = hinge + along * (width + DOOR_PASSING_M) + clear
+    edge = _past_free_edge(ctrl, control)
+    stand = edge + clear
+    along = edge - np.array(joint.xanchor)[:2]  # hinge -> free edge
     lift = space.bounded(float(push_z) + FINGER_LENGTH / 2 - BASE_HEIGHT)
     # Raised first, so the load clears what stands low on the way round.
     servo.move(lift=max(lift, servo.pose().lift), blocked_ok=("lift",))
