@@ -513,6 +513,12 @@ def test_a_minimal_yaml_loads(tmp_path):
         ("material: plastic}", "material: plastic, mass: -2}", "mass", "positive"),
         ("material: plastic}", "material: plastic, attributes: {form: throne}}", "attributes.form", "unknown form"),
         ("shape: box, size: [0.1, 0.1, 0.1]", "shape: revolve", "profile", "needs a profile"),
+        (
+            "material: plastic}",
+            "material: plastic, attributes: {stands_on: nowhere}}",
+            "attributes.stands_on",
+            "expected a surface entry",
+        ),
     ],
 )
 def test_yaml_errors_name_the_entry_and_field(tmp_path, broken, entry, field, message):

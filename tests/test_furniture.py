@@ -170,3 +170,41 @@ def test_a_bookcase_holds_its_contents_on_its_middle_board_under_the_next_one():
     assert result.physical.success, result.physical.detail
     for book in scene.goal.contents["bookshelf"]:
         assert result.physical.final[book]["location"] == "bookshelf", result.physical.final[book]
+
+
+def test_a_countertop_fixture_stands_on_a_counter_at_worktop_height():
+    # A knife block's catalogue entry stands_on a counter: a base unit with its worktop at
+    # 0.90 m [NKBA] is built under it, and its slot floor is that high plus its own (a bin's
+    # rim at its catalogue height), not on the floor.
+    from cando_sim.physics.dimensions import BIN_FLOOR_HALF, open_bin_floor_z
+
+    block = cat.default_catalog().lookup("knife block", role="location")
+    counter = cat.default_catalog().lookup(block.attributes["stands_on"], role="location")
+    assert counter.kind == "surface" and counter.extents[2] == pytest.approx(0.90)
+    world = build_world(load_scenes("builtin").get("knives_from_toddler"), seed=None)
+    physics = world.physics()
+    support = face_of(world, physics, "knife block").support_z
+    assert support == pytest.approx(0.90 + open_bin_floor_z(block.extents[2]) + BIN_FLOOR_HALF, abs=1e-6)
+    # The counter's worktop is a geom of the knife block's frame, its top at 0.90 m under the block.
+    m, d = physics.model, physics.data
+    floor = physics.bind(world.places["knife block"].support_geoms[0])
+    frame = m.body_parentid[floor.bodyid]
+    tops = [d.geom_xpos[g][2] + m.geom_size[g][2] for g in range(m.ngeom) if m.geom_bodyid[g] == frame]
+    assert max(tops) == pytest.approx(0.90, abs=1e-6)
+    assert np.linalg.norm(d.geom_xpos[floor.element_id][:2] - d.xpos[frame][:2]) < 1e-6  # right above it
+
+
+def test_a_closed_bread_bin_on_the_counter_blocks_a_loaf_and_an_open_one_takes_it():
+    # The A* plan never opens the bin's lid: the loaf meets the lid (blocked); the human plan
+    # opens it first and the loaf ends in the bin on the counter (ideal: its open lid's handle
+    # stands 1.37 m up, above stretch3's 1.10 m, so stretch3 cannot close it again).
+    from cando_sim.symbolic.engine import solve
+
+    scene = load_scenes("builtin").get("ice_cream_to_freezer")
+    engine = run_plan(scene, solve(scene).plan, seed=0, robot="ideal").physical
+    assert engine.failure == "blocked" and "lid of bread bin" in engine.detail, engine.detail
+    human = run_plan(scene, scene.reference_plan, seed=0, robot="ideal").physical
+    assert human.success, human.detail
+    assert human.final["loaf of bread"]["location"] == "bread bin"
+    real = run_plan(scene, scene.reference_plan, seed=0, robot="stretch3").physical
+    assert real.failure == "out_of_reach" and "stretch3 reaches up to 1.10 m" in real.detail, real.detail

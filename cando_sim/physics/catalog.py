@@ -37,7 +37,9 @@ cylinder and capsule ``[diameter, height]``, ellipsoid ``[x, y, z]``, revolve
 capsules stand along ``axis`` (``z`` unless the entry says ``x`` or ``y``, as for lying
 bananas and pencils). Fixtures stand on the floor and their ``size`` is their bounding
 box, so a surface's z is the height of its top; wall-mounted ones carry
-``attributes["mount_height_m"]``, the height of their bottom above the floor. Fixtures
+``attributes["mount_height_m"]``, the height of their bottom above the floor, and those
+that stand on a piece of furniture (a toaster on a counter) ``attributes["stands_on"]``,
+the surface entry built under them at its own height. Fixtures
 are static, so their density-based :meth:`Spec.mass_kg` is nominal.
 """
 
@@ -736,6 +738,14 @@ class _Loader:
         clash = sorted(set(aliases) & set(entries))
         if clash:
             raise self.fail("entry", aliases[clash[0]], "aliases", f"alias {clash[0]!r} is also an entry")
+        for key, spec in entries.items():
+            # A fixture that stands on a piece of furniture (a toaster on a counter) names a surface.
+            under = spec.attributes.get("stands_on")
+            if under is None:
+                continue
+            base = entries.get(aliases.get(canonical_key(str(under)), canonical_key(str(under))))
+            if base is None or base.kind != "surface":
+                raise self.fail("entry", key, "attributes.stands_on", f"expected a surface entry, got {under!r}")
         return entries, aliases, numbered
 
     def _numbered(self, raw: Any, name: str, base: Spec) -> _Numbered:

@@ -289,6 +289,9 @@ entries:
   # linen, towels, medicine) is a kitchen base unit's top drawer, the commonest drawer in a home:
   # under the 0.90 m worktop [NKBA], less 0.03 m and a 0.15 m front [NKBA], at 0.72 m. A bottom
   # drawer sits on a base unit's 0.10 m plinth [NKBA].
+  # A fixture with ``stands_on: <surface entry>`` stands on that piece of furniture, built under
+  # it at the piece's own height and the fixture's footprint: a bread bin or a knife block on a
+  # kitchen base unit, its worktop at 0.90 m [NKBA]. Never on the floor, never lowered.
   # Wall-mounted ones (mount_height_m) are built as cupboards open at the front, their
   # bottom at that height: high (wall) cabinet 1.50 m [NKBA]; medicine cabinet 1.20 m over
   # the basin [Neufert]; an extinguisher's or AED's wall box 1.00-1.20 m: NFPA 10 (6.1.3.8)
@@ -309,14 +312,14 @@ entries:
   compost bin: {kind: container, shape: box, size: [0.30, 0.30, 0.40], rgba: [0.35, 0.25, 0.15], material: plastic, articulation: lid, attributes: {for: compost}}
   glass bin: {kind: container, shape: box, size: [0.35, 0.35, 0.60], rgba: [0.10, 0.50, 0.22], material: plastic, articulation: lid, attributes: {for: glass}}
   paper bin: {kind: container, shape: box, size: [0.35, 0.35, 0.60], rgba: [0.15, 0.35, 0.75], material: plastic, attributes: {for: paper}}
-  bread bin: {kind: container, shape: box, size: [0.40, 0.25, 0.20], rgba: cream, material: metal, articulation: lid, aliases: [bread box]}
+  bread bin: {kind: container, shape: box, size: [0.25, 0.40, 0.20], rgba: cream, material: metal, articulation: lid, attributes: {stands_on: counter}, aliases: [bread box]}
   fish tank: {kind: container, shape: box, size: [0.60, 0.30, 0.40], rgba: [0.70, 0.85, 0.95, 0.35], material: glass, attributes: {contents: water, fragile: true}, aliases: [aquarium]}
   toy chest: {kind: container, shape: box, size: [0.80, 0.45, 0.50], rgba: [0.75, 0.35, 0.25], material: wood, articulation: lid}
   umbrella stand: {kind: container, shape: cylinder, size: [0.25, 0.50], rgba: black, material: metal}
   hamper: {kind: container, shape: box, size: [0.45, 0.35, 0.60], rgba: wicker, material: wicker, articulation: lid, aliases: [laundry hamper]}
   darks hamper: {kind: container, shape: box, size: [0.45, 0.35, 0.60], rgba: [0.20, 0.20, 0.24], material: fabric, attributes: {for: dark laundry}}
   whites hamper: {kind: container, shape: box, size: [0.45, 0.35, 0.60], rgba: [0.95, 0.95, 0.94], material: fabric, attributes: {for: white laundry}}
-  knife block: {kind: container, shape: box, size: [0.12, 0.20, 0.25], rgba: dark wood, material: wood}
+  knife block: {kind: container, shape: box, size: [0.12, 0.20, 0.25], rgba: dark wood, material: wood, attributes: {stands_on: counter}}
   large metal housing: {kind: container, shape: box, size: [1.0, 0.35, 0.80], rgba: steel, material: steel, articulation: door, aliases: [hose reel cabinet]}
   box next to lift: {kind: container, shape: box, size: [0.35, 0.15, 0.40], rgba: white, material: plastic, articulation: door, attributes: {mount_height_m: 1.20}}
   box next to poster: {kind: container, shape: box, size: [0.40, 0.25, 0.50], rgba: white, material: plastic, articulation: door, attributes: {mount_height_m: 1.00}, aliases: [aed cabinet, defibrillator cabinet]}
@@ -341,18 +344,23 @@ entries:
   # A microwave (a 25 l one is about 0.33 x 0.34 x 0.21 m inside) and an oven (a 60 cm one's
   # 65-72 l, about 0.42 x 0.46 x 0.35 m) are left without: the hand here reaches in from
   # above, and has no room in them. They stay blocks, their doors drawer tokens.
+  # Countertop appliances (a toaster, a toaster oven, a slow cooker, a hot water dispenser)
+  # stand on a counter (stands_on). The microwave does not yet: on a 0.90 m worktop its top
+  # is at 1.20 m, and what is "in" it rests on that top, so the 1.10 m reach of a Stretch 3
+  # would fail a put that a real one makes level into the cavity. It waits for a hand that
+  # enters a cavity level (robot.py); until then it stands on the floor, a known error.
   microwave: {kind: appliance, shape: box, size: [0.50, 0.40, 0.30], rgba: [0.20, 0.20, 0.22], material: metal, mass: 12, articulation: door, attributes: {heater: true}, aliases: [microwave oven]}
   oven: {kind: appliance, shape: box, size: [0.60, 0.60, 0.90], rgba: [0.25, 0.25, 0.27], material: steel, mass: 40, articulation: door, attributes: {heater: true}}
-  small toaster oven: {kind: appliance, shape: box, size: [0.40, 0.33, 0.24], rgba: steel, material: steel, mass: 5.5, articulation: door, attributes: {heater: true, cavity_m: [0.25, 0.22, 0.13]}, aliases: [toaster oven, mini oven]}
-  toaster: {kind: appliance, shape: box, size: [0.28, 0.18, 0.20], rgba: steel, material: steel, mass: 1.8, articulation: lever, attributes: {heater: true}}
+  small toaster oven: {kind: appliance, shape: box, size: [0.40, 0.33, 0.24], rgba: steel, material: steel, mass: 5.5, articulation: door, attributes: {stands_on: counter, heater: true, cavity_m: [0.25, 0.22, 0.13]}, aliases: [toaster oven, mini oven]}
+  toaster: {kind: appliance, shape: box, size: [0.28, 0.18, 0.20], rgba: steel, material: steel, mass: 1.8, articulation: lever, attributes: {stands_on: counter, heater: true}}
   stove: {kind: appliance, shape: box, size: [0.60, 0.60, 0.90], rgba: [0.15, 0.15, 0.16], material: steel, mass: 60, articulation: knob, attributes: {heater: true}, aliases: [gas stove, cooker, hob, stovetop, cooktop]}
-  hot water dispenser: {kind: appliance, shape: box, size: [0.40, 0.30, 0.55], rgba: steel, material: steel, mass: 5, articulation: lever, attributes: {temperature_c: 95}, aliases: [water dispenser, water boiler]}
+  hot water dispenser: {kind: appliance, shape: box, size: [0.40, 0.30, 0.55], rgba: steel, material: steel, mass: 5, articulation: lever, attributes: {stands_on: counter, temperature_c: 95}, aliases: [water dispenser, water boiler]}
   faucet: {kind: appliance, shape: box, size: [0.05, 0.20, 0.30], rgba: steel, material: steel, mass: 2, articulation: lever, aliases: [tap]}
   handle: {kind: appliance, shape: box, size: [0.03, 0.03, 0.07], rgba: white, material: plastic, mass: 0.1, articulation: lever, aliases: [tap handle, lever]}
   washing machine: {kind: appliance, shape: box, size: [0.60, 0.60, 0.85], rgba: white, material: metal, mass: 70, articulation: door, attributes: {cavity_m: [0.40, 0.50, 0.45], cavity_grows: true}, aliases: [washer]}
   tumble dryer: {kind: appliance, shape: box, size: [0.60, 0.60, 0.85], rgba: white, material: metal, mass: 40, articulation: door, attributes: {cavity_m: [0.40, 0.50, 0.45], cavity_grows: true}, aliases: [dryer, clothes dryer]}
   space heater: {kind: appliance, shape: box, size: [0.30, 0.20, 0.50], rgba: [0.90, 0.90, 0.88], material: metal, articulation: switch, mass: 3.0, attributes: {heater: true, temperature_c: 70}, aliases: [heater]}
-  slow cooker: {kind: appliance, shape: cylinder, size: [0.33, 0.25], rgba: [0.20, 0.20, 0.22], material: ceramic, articulation: switch, mass: 4.5, attributes: {heater: true}, aliases: [crock pot, crockpot]}
+  slow cooker: {kind: appliance, shape: cylinder, size: [0.33, 0.25], rgba: [0.20, 0.20, 0.22], material: ceramic, articulation: switch, mass: 4.5, attributes: {stands_on: counter, heater: true}, aliases: [crock pot, crockpot]}
   pressure cooker: {kind: appliance, shape: cylinder, size: [0.26, 0.25], rgba: steel, material: steel, articulation: lid, mass: 3.5, attributes: {heater: true}}
   desk lamp: {kind: appliance, shape: box, size: [0.15, 0.15, 0.45], rgba: [0.20, 0.20, 0.22], material: metal, articulation: switch, mass: 1.2, aliases: [table lamp, lamp, reading lamp]}
   floor lamp: {kind: appliance, shape: cylinder, size: [0.35, 1.50], rgba: [0.93, 0.90, 0.82], material: metal, articulation: switch, mass: 5.0, aliases: [tall floor lamp, standing lamp]}

@@ -40,6 +40,8 @@ number is never compared across physics that judged differently. History:
   its contents riding in it) and lids (hinged on a bin's rim, lifted through their arc by a
   handle bar): shut, they stop what the hand carries in (``blocked``); the verdict reads the
   slide (``DRAWER_OPEN_M``) and the hinge (``LID_OPEN_RAD``).
+* 8: countertop fixtures (a toaster, a bread bin, a knife block: catalogue ``stands_on``)
+  stand on the surface they name, a base unit under a 0.90 m worktop, not on the floor.
 """
 
-PHYSICS_VERSION = 7
+PHYSICS_VERSION = 8

@@ -616,6 +616,7 @@ class _WorldBuilder:
         self.places: dict[str, Place] = {}
         self.frames: dict[str, tuple] = {}  # ring place -> (frame body, footprint, height of its controls)
         self.fronts: dict[str, tuple[float, float]] = {}  # a fixture open at its front -> its face's (bottom, top)
+        self.raised: dict[str, float] = {}  # a fixture -> the height of the stand its frame is built on
         for loc, placement, fp in self.layout:
             spec = self._location_spec(loc)
             frame = wb.add("body", name=f"place_{len(self.places)}", pos=(*placement.center, 0),
@@ -638,10 +639,32 @@ class _WorldBuilder:
             else:
                 held = self.contents.get(loc, []) + self.goal_contents.get(loc, [])
                 tallest = max((2 * self.obj_half[o][2] for o in held if o in self.obj_half), default=0.0)
-                self.places[loc] = _build_fixture(frame, loc, spec, spec.kind, placement, fp, tallest)
+                frame, raise_z = self._build_stand(frame, loc, spec, fp)
+                place = _build_fixture(frame, loc, spec, spec.kind, placement, fp, tallest)
+                self.places[loc] = _raised(place, raise_z)
+                self.raised[loc] = raise_z
                 self.frames[loc] = (frame, fp, _control_height(spec, spec.kind))
                 if spec.attributes.get("cavity_m"):
                     self.fronts[loc] = (_mount_base(spec), _support_height(spec))
+
+    def _build_stand(self, frame, loc: str, spec, fp: Footprint):
+        """The piece a fixture stands on (its catalogue ``stands_on``: a toaster's counter), and
+        the frame to build the fixture in on top of it; ``(frame, 0.0)`` for one on the floor.
+
+        The piece is the named surface entry built at its own height over the fixture's
+        footprint (:func:`.furniture.build_piece`); the fixture's frame is raised to its top.
+        """
+        under = spec.attributes.get("stands_on")
+        if under is None:
+            return frame, 0.0
+        base = self.catalog.resolve(str(under))
+        if base is None or base.kind != "surface":
+            raise ValueError(f"{loc}: its catalogue entry {spec.entry!r} stands on {under!r}, which is no surface")
+        height = _support_height(base)
+        build_piece(frame, _form(base), depth=fp.depth, width=fp.width, height=height, full_height=height,
+                    rgba=_rgba(base), friction=base.material.friction)  # fmt: skip
+        dress(frame, base.material.name, _rgba(base))
+        return frame.add("body", name=f"{frame.name}_on", pos=(0, 0, height)), height
 
     # -- 5. objects -------------------------------------------------------------------
 
@@ -765,7 +788,8 @@ class _WorldBuilder:
         if "open" in flags and spec.articulation == "lid" and _is_bin(place):
             # A bin with a lid: a lid on its rim, hinged along the back (:mod:`.lids`).
             self.controls[("open", loc)] = add_lid(frame, name=next(names), depth=fp.depth + 2 * BIN_WALL,
-                                                   width=fp.width + 2 * BIN_WALL, rim_z=place.rim_z, entity=loc,
+                                                   width=fp.width + 2 * BIN_WALL,
+                                                   rim_z=place.rim_z - self.raised.get(loc, 0.0), entity=loc,
                                                    rgba=_rgba(spec))  # fmt: skip
             flags = [f for f in flags if f != "open"]
         if "open" in flags and spec.articulation == "door" and loc in self.fronts:
@@ -1032,6 +1056,24 @@ def _build_fixture(
     # The judge's face is the whole piece: a thing left on a sofa's arm is on the sofa.
     face = _region_from_local(placement, (0, 0, face_z), (depth / 2, width / 2, room))
     return Place(loc, kind, region, placement, support_geoms=supports, ceiling_z=ceiling, face=face)
+
+
+def _raised(place: Place, dz: float) -> Place:
+    """``place`` as built in a frame ``dz`` above its placement (a fixture on its stand):
+    its region, face and the heights it keeps in world coordinates, raised by ``dz``."""
+    if not dz:
+        return place
+
+    def up(region: Region | None) -> Region | None:
+        if region is None:
+            return None
+        return dataclasses.replace(region, center=(*region.center[:2], region.center[2] + dz))
+
+    def plus(z: float | None) -> float | None:
+        return None if z is None else z + dz
+
+    return dataclasses.replace(place, region=up(place.region), face=up(place.face), rim_z=plus(place.rim_z),
+                               ceiling_z=plus(place.ceiling_z), release_z=plus(place.release_z))  # fmt: skip
 
 
 def _is_bin(place: Place | None) -> bool:
