@@ -519,6 +519,13 @@ def test_a_minimal_yaml_loads(tmp_path):
             "attributes.stands_on",
             "expected a surface entry",
         ),
+        (
+            "material: plastic}",
+            "material: plastic, attributes: {stands_on: desk, mount_height_m: 1.2}}\n"
+            "  desk: {kind: surface, shape: box, size: [0.6, 1.2, 0.75], rgba: [0.5, 0.5, 0.5, 1], material: wood}",
+            "attributes.stands_on",
+            "has its own height",
+        ),
     ],
 )
 def test_yaml_errors_name_the_entry_and_field(tmp_path, broken, entry, field, message):

@@ -746,6 +746,10 @@ class _Loader:
             base = entries.get(aliases.get(canonical_key(str(under)), canonical_key(str(under))))
             if base is None or base.kind != "surface":
                 raise self.fail("entry", key, "attributes.stands_on", f"expected a surface entry, got {under!r}")
+            if spec.articulation == "drawer" or "mount_height_m" in spec.attributes:
+                # A drawer sits in its own carcass, a wall-mounted thing at its own height.
+                raise self.fail("entry", key, "attributes.stands_on", "a drawer or a wall-mounted entry "
+                                "(mount_height_m) has its own height; it cannot also stand on a surface")  # fmt: skip
         return entries, aliases, numbered
 
     def _numbered(self, raw: Any, name: str, base: Spec) -> _Numbered:

@@ -291,7 +291,8 @@ entries:
   # drawer sits on a base unit's 0.10 m plinth [NKBA].
   # A fixture with ``stands_on: <surface entry>`` stands on that piece of furniture, built under
   # it at the piece's own height and the fixture's footprint: a bread bin or a knife block on a
-  # kitchen base unit, its worktop at 0.90 m [NKBA]. Never on the floor, never lowered.
+  # kitchen base unit, its worktop at 0.90 m [NKBA]. Never on the floor, never lowered. A drawer
+  # or a wall-mounted entry (mount_height_m) has its own height, and cannot also stand on one.
   # Wall-mounted ones (mount_height_m) are built as cupboards open at the front, their
   # bottom at that height: high (wall) cabinet 1.50 m [NKBA]; medicine cabinet 1.20 m over
   # the basin [Neufert]; an extinguisher's or AED's wall box 1.00-1.20 m: NFPA 10 (6.1.3.8)
