@@ -616,7 +616,6 @@ class _WorldBuilder:
         self.places: dict[str, Place] = {}
         self.frames: dict[str, tuple] = {}  # ring place -> (frame body, footprint, height of its controls)
         self.fronts: dict[str, tuple[float, float]] = {}  # a fixture open at its front -> its face's (bottom, top)
-        self.raised: dict[str, float] = {}  # a fixture -> the height of the stand its frame is built on
         for loc, placement, fp in self.layout:
             spec = self._location_spec(loc)
             frame = wb.add("body", name=f"place_{len(self.places)}", pos=(*placement.center, 0),
@@ -639,27 +638,25 @@ class _WorldBuilder:
             else:
                 held = self.contents.get(loc, []) + self.goal_contents.get(loc, [])
                 tallest = max((2 * self.obj_half[o][2] for o in held if o in self.obj_half), default=0.0)
-                frame, raise_z = self._build_stand(frame, loc, spec, fp)
+                frame, raise_z = self._build_stand(frame, spec, fp)
                 place = _build_fixture(frame, loc, spec, spec.kind, placement, fp, tallest)
                 self.places[loc] = _raised(place, raise_z)
-                self.raised[loc] = raise_z
                 self.frames[loc] = (frame, fp, _control_height(spec, spec.kind))
                 if spec.attributes.get("cavity_m"):
                     self.fronts[loc] = (_mount_base(spec), _support_height(spec))
 
-    def _build_stand(self, frame, loc: str, spec, fp: Footprint):
+    def _build_stand(self, frame, spec, fp: Footprint):
         """The piece a fixture stands on (its catalogue ``stands_on``: a toaster's counter), and
         the frame to build the fixture in on top of it; ``(frame, 0.0)`` for one on the floor.
 
         The piece is the named surface entry built at its own height over the fixture's
-        footprint (:func:`.furniture.build_piece`); the fixture's frame is raised to its top.
+        footprint (:func:`.furniture.build_piece`); the fixture's frame is raised to its top. The
+        catalogue checked on loading that it names a surface entry.
         """
         under = spec.attributes.get("stands_on")
         if under is None:
             return frame, 0.0
         base = self.catalog.resolve(str(under))
-        if base is None or base.kind != "surface":
-            raise ValueError(f"{loc}: its catalogue entry {spec.entry!r} stands on {under!r}, which is no surface")
         height = _support_height(base)
         build_piece(frame, _form(base), depth=fp.depth, width=fp.width, height=height, full_height=height,
                     rgba=_rgba(base), friction=base.material.friction)  # fmt: skip
@@ -786,10 +783,11 @@ class _WorldBuilder:
             self.controls[("open", loc)] = place.slide
             flags = [f for f in flags if f != "open"]
         if "open" in flags and spec.articulation == "lid" and _is_bin(place):
-            # A bin with a lid: a lid on its rim, hinged along the back (:mod:`.lids`).
+            # A bin with a lid: a lid on its rim, hinged along the back (:mod:`.lids`). The frame's
+            # coordinates are the world's less its height (a bin on a counter is built raised).
             self.controls[("open", loc)] = add_lid(frame, name=next(names), depth=fp.depth + 2 * BIN_WALL,
                                                    width=fp.width + 2 * BIN_WALL,
-                                                   rim_z=place.rim_z - self.raised.get(loc, 0.0), entity=loc,
+                                                   rim_z=place.rim_z - float(frame.pos[2]), entity=loc,
                                                    rgba=_rgba(spec))  # fmt: skip
             flags = [f for f in flags if f != "open"]
         if "open" in flags and spec.articulation == "door" and loc in self.fronts:
