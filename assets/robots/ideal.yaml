@@ -11,7 +11,7 @@ description: >-
   No payload limit, a 0.5 m gripper aperture, and a hand that reaches from the floor to
   2.36 m: what a plan achieves when the robot is never the limit.
 sources:
-  - "cando-sim's own mechanism (cando_sim/physics/robot.py): a 0.5 m jaw opening and a lift carriage from 0.05 m to 2.45 m"
+  - "cando-sim's own mechanism (cando_sim/physics/robot.py): a 0.5 m jaw opening and a beam lifted from 0.05 m to 2.59 m, the hanging grip GRIP_DROP (0.226 m) below it"
 payload_kg: null
 gripper_aperture_m: 0.50
 hand_height_m: [-0.04, 2.36]

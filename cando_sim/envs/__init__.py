@@ -1,4 +1,4 @@
-"""The Gymnasium env ``CanDo-v9`` (:data:`ENV_ID`, registered by ``import cando_sim``).
+"""The Gymnasium env ``CanDo-v10`` (:data:`ENV_ID`, registered by ``import cando_sim``).
 
 The public names load lazily (PEP 562): ``cando_sim.envs.actions`` and this package import
 without MuJoCo; :class:`CanDoEnv` and :class:`TextActions` import it when first used.
@@ -7,7 +7,7 @@ Example::
 
     import gymnasium
     import cando_sim
-    from cando_sim.envs import ENV_ID  # "CanDo-v9"
+    from cando_sim.envs import ENV_ID  # "CanDo-v10"
 
     env = gymnasium.make(ENV_ID, scenes="builtin", render_mode="rgb_array")
     obs, info = env.reset(seed=0, options={"scene": "builtin/turn_off_stove"})
@@ -31,7 +31,15 @@ ENV_NAME = "CanDo"
 #: Every env version and the ``(PHYSICS_VERSION, DOMAIN_VERSION)`` whose episodes it names. One
 #: version per change of dynamics or judging; v1 to v3 were physics 1 to 3, published as
 #: ``CanDo-v0`` before the id moved (``CHANGELOG.md``). A test holds the newest to the code's.
-ENV_VERSIONS: dict[int, tuple[int, int]] = {4: (4, 1), 5: (5, 1), 6: (6, 1), 7: (7, 1), 8: (8, 1), 9: (9, 1)}
+ENV_VERSIONS: dict[int, tuple[int, int]] = {
+    4: (4, 1),
+    5: (5, 1),
+    6: (6, 1),
+    7: (7, 1),
+    8: (8, 1),
+    9: (9, 1),
+    10: (10, 1),
+}
 #: The id to make: ``gymnasium.make(ENV_ID)``. Nothing else spells the id.
 ENV_ID = f"{ENV_NAME}-v{max(ENV_VERSIONS)}"
 

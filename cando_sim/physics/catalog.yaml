@@ -307,7 +307,10 @@ entries:
   bottom drawer: {kind: container, shape: box, size: [0.45, 0.40, 0.15], rgba: wood, material: wood, articulation: drawer, attributes: {mount_height_m: 0.10}, aliases: [low drawer]}
   pantry: {kind: container, shape: box, size: [1.0, 0.50, 2.0], rgba: [0.93, 0.92, 0.88], material: wood, articulation: door, attributes: {shelf_spacing_m: 0.4}, aliases: [larder]}
   utility closet: {kind: container, shape: box, size: [0.80, 0.60, 2.0], rgba: [0.93, 0.92, 0.88], material: wood, articulation: door, aliases: [closet, broom closet]}
-  sink: {kind: container, shape: box, size: [0.60, 0.50, 0.90], rgba: steel, material: steel, aliases: [basin]}
+  # An open bin's floor is its bottom (a trash can's, a hamper's: the hand lets go over a deep
+  # one), unless basin_m says how far below its rim a bowl set into a cabinet is: a kitchen
+  # sink's bowl is 8-10 in (20-25 cm) deep in makers' data sheets; 0.20 m.
+  sink: {kind: container, shape: box, size: [0.60, 0.50, 0.90], rgba: steel, material: steel, attributes: {basin_m: 0.20}, aliases: [basin]}
   trash can: {kind: container, shape: cylinder, size: [0.35, 0.60], rgba: [0.40, 0.42, 0.44], material: plastic, articulation: lid, aliases: [trash bin, garbage can, rubbish bin, waste bin, bin, dustbin, wastebasket]}
   recycling bin: {kind: container, shape: box, size: [0.35, 0.35, 0.60], rgba: [0.15, 0.35, 0.75], material: plastic, articulation: lid}
   compost bin: {kind: container, shape: box, size: [0.30, 0.30, 0.40], rgba: [0.35, 0.25, 0.15], material: plastic, articulation: lid, attributes: {for: compost}}

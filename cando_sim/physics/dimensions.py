@@ -64,7 +64,7 @@ BIN_WALL = 0.02
 BIN_MAX_FLOOR_Z = 0.45
 #: Half thickness of a bin's floor slab, metres: the contents rest this far above :func:`bin_floor_z`.
 BIN_FLOOR_HALF = 0.01
-#: Height of a bin's walls above its floor, metres.
+#: Height of a drawer box's sides above its floor, at most, metres.
 BIN_RIM = 0.12
 #: Height above a bin's floor that still counts as in it, metres.
 BIN_HEADROOM = 0.5
@@ -79,15 +79,17 @@ def bin_floor_z(height: float) -> float:
     return min(BIN_MAX_FLOOR_Z, height * 0.5)
 
 
-def open_bin_floor_z(height: float) -> float:
+def open_bin_floor_z(height: float, basin: float | None = None) -> float:
     """Height of the centre of an open bin's floor slab, for a bin ``height`` tall, metres.
 
     Its rim is at its catalogue height, as in a home (a sink's at the counter's 0.90 m, a
-    trash can's at 0.60 m), and its floor BIN_RIM below the rim: this hand reaches 12 cm past
-    a rim, so a deeper bin's contents rest on a false bottom (a trash can's at 0.49 m, where a
-    real one's is near the floor).
+    trash can's at 0.60 m), and its floor is its bottom, or ``basin`` (the catalogue's
+    ``basin_m``) below the rim where the bin is a bowl set into a cabinet: a sink's is 0.20 m
+    deep. A hand that cannot reach the floor of a deep bin lets go over it (a put), or
+    cannot take what lies there (a pick, ``out_of_reach``).
     """
-    return max(height - BIN_RIM, BIN_FLOOR_HALF)
+    depth = height if basin is None else float(basin)
+    return max(height - depth, BIN_FLOOR_HALF)
 
 
 # -- the user -----------------------------------------------------------------------
@@ -105,8 +107,9 @@ USER_ROOM = 0.4
 # -- shelf fixtures (a fridge) ------------------------------------------------------
 #: Height of the lowest shelf and the spacing between shelves, metres.
 SHELF_BOTTOM, SHELF_SPACING, SHELF_MAX_SPACING = 0.25, 0.32, 0.55
-#: Room above the tallest shelved thing for the hand to reach over it, metres.
-SHELF_HAND_ROOM = 0.16
+#: A fridge's shelf stands this far above the tallest thing on the one below, metres: room for
+#: a hand to take it out (the robot's level hand works where a hanging one has no room).
+SHELF_ITEM_ROOM = 0.16
 #: A shelf fixture has at least this many shelves.
 SHELF_MIN_LEVELS = 3
 #: A shelf fixture's top is this much more than a spacing above its top shelf, metres.

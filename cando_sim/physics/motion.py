@@ -224,8 +224,7 @@ class Servo:
             start["lift"] -= self._lift_ff  # the ramp runs on the target; the feed-forward rides on it
         # A smooth (cosine) ramp, within SPEED and ACCEL: it starts and stops without a jerk
         # that would shake a grasped object loose.
-        gentle = self._carry_scale()
-        duration = max((self._ramp_time(k, abs(v - start[k]), gentle) for k, v in targets.items()), default=0.0)
+        duration = self._duration(start, targets)
         dt = self.physics.model.opt.timestep
         steps = max(1, int(duration / dt))
         chunk = STEP_CHUNK
@@ -260,6 +259,18 @@ class Servo:
                                      f"targets: {late}")  # fmt: skip
             raise PrimitiveError("timeout", f"joints did not reach their targets: {late}")
 
+    def ramp_duration(self, **targets: float) -> float:
+        """How long :meth:`move` takes to ramp the named joints from their commands to ``targets``, seconds."""
+        ctrl = self.physics.data.ctrl
+        start = {k: float(ctrl[self._act[k]]) for k in targets}
+        if "lift" in start:
+            start["lift"] -= self._lift_ff
+        return self._duration(start, targets)
+
+    def _duration(self, start: dict[str, float], targets: dict[str, float]) -> float:
+        gentle = self._carry_scale()
+        return max((self._ramp_time(k, abs(v - start[k]), gentle) for k, v in targets.items()), default=0.0)
+
     def follow(self, path, duration: float, *, until=None) -> bool:
         """Drives joint targets along ``path`` over ``duration`` seconds, eased in and out.
 
@@ -275,8 +286,11 @@ class Servo:
         steps = max(1, int(duration / dt))
         for i in range(0, steps, STEP_CHUNK):
             f = 0.5 - 0.5 * math.cos(math.pi * min(1.0, (i + STEP_CHUNK) / steps))
-            for k, v in path(f).items():
+            targets = path(f)
+            for k, v in targets.items():
                 ctrl[self._act[k]] = v
+            if "lift" in targets:
+                self._lift_ff = 0.0  # the line above wrote the bare target
             self._feed_forward()
             self.step(STEP_CHUNK)
             if until is not None and until():

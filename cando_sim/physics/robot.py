@@ -4,12 +4,13 @@ Kinematic chain (all joints position-actuated):
 
   world ─ base_x (slide x) ─ base_y (slide y) ─ base_yaw (hinge z)
         └ mast (fixed) ─ lift (slide z) ─ arm (slide, telescoping forward)
-          └ wrist_yaw (hinge z) ─ wrist_pitch (hinge about the jaw axis, through the grip centre)
-            └ palm ─ left/right finger (slides, coupled)
+          └ wrist_yaw (hinge z) ─ wrist_pitch (hinge about the jaw axis, WRIST_DROP below the beam)
+            └ palm ─ left/right finger (slides, coupled), the grip centre HAND_REACH from the pitch axis
 
 The base "drives" by its planar slides: no wheels, so a ``go`` is a position target for
 (x, y, yaw). The lift, arm and wrist give analytic kinematics (see :meth:`Robot.reach`):
-the gripper centre sits at ``base + R(yaw) @ (ARM_OFFSET + arm, 0, lift)``.
+the beam's end sits at ``base + R(yaw) @ (MAST_X + ARM_OFFSET + arm, 0, lift)``, and the grip
+centre :func:`grip_offset` from it (GRIP_DROP straight below with the hand hanging).
 
 The two fingers are coupled by an equality constraint so the jaws self-centre on what
 they grasp, and the grip actuator is force-limited.
@@ -35,7 +36,7 @@ import numpy as np
 from cando_sim.physics.mj import mjcf
 from cando_sim.physics.profiles import RobotProfile, load_profile
 
-__all__ = ["Robot", "RobotPose", "ROBOT_CONTYPE", "ROBOT_GEOM_GROUP"]
+__all__ = ["Robot", "RobotPose", "ROBOT_CONTYPE", "ROBOT_GEOM_GROUP", "grip_offset", "lift_for"]
 
 #: Contact bit of robot geoms (world geoms use bit 0), so contacts can be told apart.
 ROBOT_CONTYPE = 2
@@ -47,7 +48,7 @@ BASE_HEIGHT = 0.06  # base centre above the floor, metres
 MAST_X = -0.10  # mast position behind the base centre, metres
 MAST_HALF = 0.03  # half width of the mast, metres
 ARM_OFFSET = 0.10  # gripper centre ahead of the mast with the arm retracted, metres
-LIFT_RANGE = (0.05, 2.45)  # metres above the floor: the hand comes in from above a 1.8 m cupboard shelf
+LIFT_RANGE = (0.05, 2.59)  # the beam, metres above the floor: the hand comes in from above a 1.8 m cupboard shelf
 ARM_RANGE = (0.0, 0.78)  # telescoping extension, metres
 FINGER_RANGE = (0.0, 0.25)  # each finger's opening from the centre line, metres: a cushion or a pan fits
 # metres: Stretch 3's gripper finger runs 0.178 m from its joint to its fingertip (Hello Robot's
@@ -63,7 +64,25 @@ PITCH_RANGE = (-2.2, 2.2)  # wrist pitch, radians: past a right angle, to pour
 #: arm and the palm behind the grip, as Stretch's gripper reaches into a microwave or an oven.
 LEVEL_PITCH = -math.pi / 2
 PALM_HALF = (0.025, 0.03, 0.02)  # half extents of the palm, metres
-PALM_Z = 0.03  # the palm's centre above the wrist, metres (FINGER_LENGTH / 2 + PALM_Z behind a level grip)
+PALM_Z = 0.03  # the palm's centre above the fingers' root, metres
+#: The wrist's pitch axis below the beam's centre line, metres. In Hello Robot's model of
+#: Stretch 3 with its dex wrist (stretch_urdf, SE3/stretch_description_SE3_eoa_wrist_dw3_tool_sg3.urdf,
+#: forward kinematics of joint_wrist_yaw to joint_wrist_pitch) the pitch axis is 0.061 m below
+#: the arm's link_arm_l0.
+WRIST_DROP = 0.061
+#: From the pitch axis to the grip centre (the middle of the pads), metres: in the same model
+#: the fingertips hang 0.255 m below the pitch axis with the gripper pointing down, and the
+#: grip centre is FINGER_LENGTH / 2 above them. The pitch turns the hand about that axis, so a
+#: level hand's grip is HAND_REACH ahead of the wrist and WRIST_DROP below the beam.
+HAND_REACH = 0.165
+#: The grip centre below the beam's centre line with the hand hanging, metres.
+GRIP_DROP = WRIST_DROP + HAND_REACH
+#: The fingers' root (where they leave the palm) below the beam with the hand hanging, metres.
+ROOT_DROP = GRIP_DROP - FINGER_LENGTH / 2
+#: The fingertips below the beam with the hand hanging, metres.
+TIPS_DROP = GRIP_DROP + FINGER_LENGTH / 2
+#: Half thickness of the beam's geom, metres.
+BEAM_HALF = 0.015
 BASE_KP, LIFT_KP, ARM_KP, WRIST_KP, PITCH_KP, GRIP_KP = 4000.0, 6000.0, 3000.0, 40.0, 80.0, 400.0
 
 
@@ -121,7 +140,7 @@ class Robot:
         self._navigating = (base, carriage, arm)
         self.arm = arm.add("joint", name="arm", type="slide", axis=(1, 0, 0), range=ARM_RANGE, damping=200,
                            limited=True)  # fmt: skip
-        arm.add("geom", name="arm", type="box", size=(0.2, 0.02, 0.015), pos=(-0.1, 0, 0), material=grey, mass=1)
+        arm.add("geom", name="arm", type="box", size=(0.2, 0.02, BEAM_HALF), pos=(-0.1, 0, 0), material=grey, mass=1)
         # The outer sleeve the beam telescopes out of: drawn only, so it never drags on anything.
         carriage.add("geom", name="sleeve", type="box", size=(0.2, 0.024, 0.019), pos=(-0.1, 0, 0), material=dark,
                      contype=0, conaffinity=0, mass=0.5)  # fmt: skip
@@ -131,24 +150,30 @@ class Robot:
                                damping=2, limited=True)  # fmt: skip
         wrist.add("geom", name="wrist_hub", type="cylinder", size=(0.02, 0.01), pos=(0, 0, 0.06), material=accent,
                   contype=0, conaffinity=0, mass=0.05)  # fmt: skip
-        # The hand pitches about the jaw axis through the grip centre, so a held cup tips forward in
-        # place to pour (and a centred grasp does not swing), and a quarter turn (LEVEL_PITCH)
-        # makes it a level hand whose grip centre is where the hanging hand's was.
-        hand = wrist.add("body", name="hand", pos=(0, 0, 0), gravcomp=1)
-        self.pitch = hand.add("joint", name="wrist_pitch", type="hinge", axis=(0, 1, 0), pos=(0, 0, -FINGER_LENGTH / 2),
+        # The wrist's servos hang under the beam's end down to the pitch axis; the hand (its
+        # roll link, the gripper's body, the palm and the fingers) turns about that axis, so a
+        # quarter turn (LEVEL_PITCH) swings the grip HAND_REACH ahead of the wrist.
+        root = HAND_REACH - FINGER_LENGTH / 2  # the fingers' root below the pitch axis
+        link = root - PALM_Z - PALM_HALF[2]  # from the pitch axis down to the palm's top
+        column = WRIST_DROP - BEAM_HALF  # from the beam's underside down to the pitch axis
+        wrist.add("geom", name="wrist_column", type="box", size=(0.02, 0.025, column / 2),
+                  pos=(0, 0, -BEAM_HALF - column / 2), material=dark, mass=0.25)  # fmt: skip
+        hand = wrist.add("body", name="hand", pos=(0, 0, -WRIST_DROP), gravcomp=1)
+        self.pitch = hand.add("joint", name="wrist_pitch", type="hinge", axis=(0, 1, 0), pos=(0, 0, 0),
                              range=PITCH_RANGE, damping=4, limited=True)  # fmt: skip
+        hand.add("geom", name="hand_link", type="box", size=(0.02, 0.025, link / 2), pos=(0, 0, -link / 2),
+                 material=dark, mass=0.15)  # fmt: skip
         # A narrow palm that collides, and the wide finger rail as a visual only, so the hand
         # fits into bowls and between neighbours.
-        hand.add("geom", name="palm", type="box", size=PALM_HALF, pos=(0, 0, PALM_Z), material=dark, mass=0.3)
-        hand.add("geom", name="rail", type="box", size=(0.01, self.finger_range[1] + 0.01, 0.008), pos=(0, 0, 0.012),
-                 material=dark,
-                 contype=0, conaffinity=0, mass=0.05)  # fmt: skip
+        hand.add("geom", name="palm", type="box", size=PALM_HALF, pos=(0, 0, -root + PALM_Z), material=dark, mass=0.3)
+        hand.add("geom", name="rail", type="box", size=(0.01, self.finger_range[1] + 0.01, 0.008),
+                 pos=(0, 0, -root + 0.012), material=dark, contype=0, conaffinity=0, mass=0.05)  # fmt: skip
         # The grip centre is the middle of the pads; the fingertips are FINGER_LENGTH / 2 below it.
-        self.grip_site = hand.add("site", name="grip", pos=(0, 0, -FINGER_LENGTH / 2), size=(0.01,), group=4)
+        self.grip_site = hand.add("site", name="grip", pos=(0, 0, -HAND_REACH), size=(0.01,), group=4)
 
         self.fingers = []
         for side, sign in (("left", 1), ("right", -1)):
-            f = hand.add("body", name=f"finger_{side}", pos=(0, 0, 0), gravcomp=1)
+            f = hand.add("body", name=f"finger_{side}", pos=(0, 0, -root), gravcomp=1)
             j = f.add("joint", name=f"finger_{side}", type="slide", axis=(0, sign, 0), range=self.finger_range,
                       damping=5, limited=True, armature=0.2)  # fmt: skip
             # The finger stops short of the pad's tip, so a pinch at the support is made by the pad.
@@ -216,29 +241,46 @@ class Robot:
 
     # -- kinematics ------------------------------------------------------------------
     @staticmethod
-    def reach(target: np.ndarray, approach_yaw: float, standoff: float) -> RobotPose:
+    def reach(target: np.ndarray, approach_yaw: float, standoff: float, pitch: float = 0.0) -> RobotPose:
         """Analytic inverse kinematics: a pose that puts the gripper centre at ``target``.
 
         Args:
             target: gripper centre in the world frame, metres.
             approach_yaw: the base heading, radians (the arm extends along it).
             standoff: horizontal distance from the base centre to the target, metres;
-                the arm takes up what the mast offset leaves.
+                the arm takes up what the mast offset and the hand's reach ahead leave.
+            pitch: the wrist's pitch, radians (the wrist's yaw straight, the hand along the arm).
         """
+        ahead, drop = grip_offset(pitch)
         direction = np.array([np.cos(approach_yaw), np.sin(approach_yaw)])
         base_xy = np.asarray(target[:2]) - standoff * direction
-        arm = float(np.clip(standoff - MAST_X - ARM_OFFSET, *ARM_RANGE))
-        lift = float(np.clip(target[2] + FINGER_LENGTH / 2, *LIFT_RANGE)) - BASE_HEIGHT
-        return RobotPose(float(base_xy[0]), float(base_xy[1]), approach_yaw, lift, arm, 0.0, FINGER_RANGE[1])
+        arm = float(np.clip(standoff - MAST_X - ARM_OFFSET - ahead, *ARM_RANGE))
+        lift = float(np.clip(target[2] + drop, *LIFT_RANGE)) - BASE_HEIGHT
+        return RobotPose(float(base_xy[0]), float(base_xy[1]), approach_yaw, lift, arm, 0.0, FINGER_RANGE[1], pitch)
 
     @staticmethod
     def forward(pose: RobotPose) -> np.ndarray:
         """Gripper centre in the world frame for a pose, metres (inverse of :meth:`reach`)."""
+        ahead, drop = grip_offset(pose.pitch)
         reach = MAST_X + ARM_OFFSET + pose.arm
+        hand = pose.yaw + pose.wrist  # the hand's forward axis
         return np.array(
             [
-                pose.x + reach * np.cos(pose.yaw),
-                pose.y + reach * np.sin(pose.yaw),
-                pose.lift + BASE_HEIGHT - FINGER_LENGTH / 2,
+                pose.x + reach * np.cos(pose.yaw) + ahead * np.cos(hand),
+                pose.y + reach * np.sin(pose.yaw) + ahead * np.sin(hand),
+                pose.lift + BASE_HEIGHT - drop,
             ]
         )
+
+
+def grip_offset(pitch: float = 0.0) -> tuple[float, float]:
+    """Where the grip centre is from the beam's end at a wrist ``pitch``: (ahead along the
+    hand's forward axis, below the beam's centre line), metres. Hanging (0): GRIP_DROP straight
+    below; level (LEVEL_PITCH): HAND_REACH ahead and WRIST_DROP below."""
+    return -HAND_REACH * math.sin(pitch), WRIST_DROP + HAND_REACH * math.cos(pitch)
+
+
+def lift_for(grip_z: float, pitch: float = 0.0) -> float:
+    """The lift joint's target that puts the grip centre at ``grip_z`` (metres above the floor)
+    with the wrist at ``pitch``."""
+    return grip_z + grip_offset(pitch)[1] - BASE_HEIGHT

@@ -48,6 +48,15 @@ number is never compared across physics that judged differently. History:
   it from the front, and the put slides it in under the roof; a motion stopped by a closed
   door is ``blocked`` whatever else it touches; a raised fixture's door handle and span are
   in world heights.
+* 10: the real wrist: the hand hangs from a pitch axis below the beam, as Stretch 3's dex
+  wrist does (the grip 0.226 m below the beam, its fingertips 0.316 m; level, 0.165 m ahead
+  of the beam's end), so a hanging hand needs 0.362 m of room, more over a tall thing (the
+  release's 30-32 cm fridge shelves are worked level; a bookcase's boards are set for it), and
+  reaches 0.276 m below a bin's rim; an open bin's floor is its bottom (a sink's bowl 0.20 m
+  deep), a put lets go over a deeper one and a pick of what lies deeper is ``out_of_reach``;
+  a pour tips the container in place about the pitch axis; a door grasp that closes on
+  nothing reaches again for the handle; a level hand is backed off and turned away before
+  the base walks round a door.
 """
 
-PHYSICS_VERSION = 9
+PHYSICS_VERSION = 10

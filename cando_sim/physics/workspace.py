@@ -21,11 +21,14 @@ from cando_sim.physics.robot import (
     ARM_RANGE,
     BASE_HEIGHT,
     FINGER_LENGTH,
+    GRIP_DROP,
     LEVEL_PITCH,
     MAST_HALF,
     MAST_X,
     PALM_HALF,
     PALM_Z,
+    TIPS_DROP,
+    grip_offset,
 )
 from cando_sim.physics.world import PROP_REGION_SHRINK
 
@@ -36,21 +39,25 @@ __all__ = [
     "FLOOR_CLEARANCE",
     "HOVER",
     "JAW_MARGIN",
+    "LEVEL_AHEAD",
     "LEVEL_BELOW",
+    "LEVEL_DROP",
     "PALM_REACH",
+    "RELEASE_HEIGHT",
     "RIM_CLEARANCE",
     "TRAVEL_LIFT",
     "WRIST_LIMIT",
 ]
 
-#: Height of the arm while driving, metres above the floor.
-TRAVEL_LIFT = 1.0
+#: Height of the beam while driving, metres above the floor: the hanging hand's fingertips
+#: TIPS_DROP lower, at 0.82 m.
+TRAVEL_LIFT = 1.14
 #: Horizontal distance from base centre to the object when working on it, metres.
 WORK_STANDOFF = 0.55
 #: The base goes at most this far past a place's approach pose towards it, metres: the
 #: mast behind it then stays clear of the place's front edge (APPROACH_CLEARANCE ahead).
 MAX_BASE_AHEAD = 0.22
-#: Half thickness of the arm beam, metres: it runs level with the wrist.
+#: Half thickness of the arm beam, with a little room, metres.
 ARM_HALF = 0.02
 #: Turns of the approach tried to keep the arm off taller neighbours, radians (best first).
 SWINGS = (0.0, 0.25, -0.25, 0.5, -0.5)
@@ -62,8 +69,9 @@ HOVER = 0.04
 JAW_MARGIN = 0.02
 #: A finger's outer face lies this far beyond its pad, metres.
 FINGER_THICKNESS = 0.015
-#: Height of the hand above the wrist (palm and carriage), metres.
-HAND_HEIGHT = 0.06
+#: Height of the robot above the beam's centre line where it reaches in under a shelf: the
+#: beam's top, with a little room (the carriage stays at the mast, outside), metres.
+HAND_HEIGHT = 0.02
 #: The fingertips pass this far above a bin's walls, metres.
 RIM_CLEARANCE = 0.03
 #: The wrist turns at most this far either way, radians (inside its joint range).
@@ -72,12 +80,36 @@ WRIST_LIMIT = 2.9
 FLOOR_CLEARANCE = 0.01
 #: The hand stays this far under the shelf above, metres.
 CEILING_CLEARANCE = 0.015
+#: The beam's underside keeps this far over a bin's walls while the hand works inside, metres.
+BEAM_CLEARANCE = 0.02
 #: What the jaws carry keeps this far from the mast, metres.
 MAST_CLEARANCE = 0.03
+#: The palm (at the fingers' root) stays this far above a grasped thing's top, metres.
+ARM_CLEARANCE = 0.02
+#: Lowest point of the fingertips above a support while grasping, metres.
+FINGERTIP_CLEARANCE = 0.003
+#: A put releases a thing this high above its support, metres.
+RELEASE_HEIGHT = 0.008
+
+
+def hanging_room(height: float = 0.0) -> float:
+    """Room a hand hanging from above needs between a support and the roof over it to take up
+    or set down a thing ``height`` tall there, metres: the grip as a pick makes it (at the
+    thing's middle, or higher so the palm clears its top, the fingertips just over the
+    support), RELEASE_HEIGHT more to set it down, the wrist up to the beam, what stands over
+    the beam and a clearance."""
+    grip = max(height / 2, height + ARM_CLEARANCE - FINGER_LENGTH / 2, FINGER_LENGTH / 2 + FINGERTIP_CLEARANCE)
+    return grip + RELEASE_HEIGHT + GRIP_DROP + HAND_HEIGHT + CEILING_CLEARANCE
+
+
 #: A hand hanging from above needs this much room between a support and the roof over it to
-#: work there (its fingers, its palm and a clearance), metres. Where there is less (a microwave's
-#: 21 cm, a toaster oven's 13 cm) the hand works level: see :meth:`Workspace.needs_level`.
-TOP_DOWN_ROOM = FINGER_LENGTH + HAND_HEIGHT + CEILING_CLEARANCE
+#: work there at all, metres (:func:`hanging_room` of a flat thing). Where there is less (a
+#: microwave's 21 cm, a fridge shelf's 30 cm) the hand works level: see :meth:`Workspace.needs_level`.
+TOP_DOWN_ROOM = hanging_room(0.0)
+#: A level hand's grip centre below the beam's centre line, metres.
+LEVEL_DROP = grip_offset(LEVEL_PITCH)[1]
+#: A level hand's grip centre ahead of the beam's end, metres.
+LEVEL_AHEAD = grip_offset(LEVEL_PITCH)[0]
 #: A level hand's lowest point below its grip centre (the palm, turned upright), metres.
 LEVEL_BELOW = PALM_HALF[0]
 #: The front face of a level hand's palm behind its grip centre, metres: a grasp reaches no
@@ -251,8 +283,9 @@ class Workspace:
             out = min(out, float(np.linalg.norm(q - (a + t * (b - a)))) - r)
         return out
 
-    def aim(self, target_xy) -> tuple[float, float]:
-        """Heading and arm extension that reach ``target_xy`` from where the base actually is.
+    def aim(self, target_xy, ahead: float = 0.0) -> tuple[float, float]:
+        """Heading and arm extension that reach ``target_xy`` from where the base actually is,
+        with the grip ``ahead`` of the beam's end (a level hand's LEVEL_AHEAD).
 
         Aiming from the measured base pose removes the base's position error from the grasp.
 
@@ -261,7 +294,7 @@ class Workspace:
         """
         pose = self.servo.pose()
         d = np.asarray(target_xy) - np.array([pose.x, pose.y])
-        arm = float(np.hypot(*d)) - MAST_X - ARM_OFFSET
+        arm = float(np.hypot(*d)) - MAST_X - ARM_OFFSET - ahead
         if not ARM_RANGE[0] <= arm <= ARM_RANGE[1]:
             raise PrimitiveError("unreachable", f"arm extension {arm:.2f} m out of range")
         return self.face(math.atan2(d[1], d[0])), arm
@@ -276,16 +309,23 @@ class Workspace:
         holding = self.servo.holding
         if holding is None:
             return ARM_RANGE[0]
-        body, spec = self.thing(holding)
+        body, _ = self.thing(holding)
         grip = np.array(self.physics.bind(self.world.robot.grip_site).xpos)[:2]
         centre, _ = self.body_pose(body)
+        reach = float(np.linalg.norm(centre[:2] - grip)) + self.held_half()  # how far the held thing extends
+        # The grip is MAST_X + ARM_OFFSET + arm ahead of the base centre (and a level hand's
+        # LEVEL_AHEAD further); the mast's face at MAST_X + MAST_HALF.
+        ahead = LEVEL_AHEAD if self.is_level() else 0.0
+        return float(np.clip(reach + MAST_HALF + MAST_CLEARANCE - ARM_OFFSET - ahead, *ARM_RANGE))
+
+    def held_half(self) -> float:
+        """Half the longest horizontal side of what the jaws hold, metres (0 for nothing)."""
+        if self.servo.holding is None:
+            return 0.0
+        _, spec = self.thing(self.servo.holding)
         if spec is not None:
-            half = max(spec.extents[:2]) / 2
-        else:
-            half = self.world.places[holding].region.half[0] / PROP_REGION_SHRINK
-        reach = float(np.linalg.norm(centre[:2] - grip)) + half  # how far the held thing extends from the grip
-        # The grip is MAST_X + ARM_OFFSET + arm ahead of the base centre; the mast's face at MAST_X + MAST_HALF.
-        return float(np.clip(reach + MAST_HALF + MAST_CLEARANCE - ARM_OFFSET, *ARM_RANGE))
+            return max(spec.extents[:2]) / 2
+        return self.world.places[self.servo.holding].region.half[0] / PROP_REGION_SHRINK
 
     # -- lift targets ------------------------------------------------------------------------
     def hover(self, lift_at: float, clear_z: float | None = None, below: float = 0.0) -> float:
@@ -309,11 +349,11 @@ class Workspace:
             rim = None  # a cavity's walls reach its roof: it is entered from the front, not over them
         tips = max(z for z in (clear_z, rim) if z is not None) if (clear_z or rim) else None
         if tips is not None:
-            # How far the hand, or what it carries, hangs below the wrist.
+            # How far the hand, or what it carries, hangs below the beam.
             if self.is_level():
-                hang = FINGER_LENGTH / 2 + self.reach_about_grip()[0]
+                hang = LEVEL_DROP + self.reach_about_grip()[0]
             else:
-                hang = FINGER_LENGTH + below
+                hang = TIPS_DROP + below
             over = tips + RIM_CLEARANCE + hang - BASE_HEIGHT
             if place.ceiling_z is not None:
                 over = min(over, self._under_ceiling(place.ceiling_z))  # as high as the room there allows
@@ -337,7 +377,7 @@ class Workspace:
         if need is not None and cap < need - DESCENT_SHORTFALL:
             raise PrimitiveError("unreachable", f"no room for the hand under {self.at}: it would have to go "
                                  f"{need - cap:.2f} m higher than the space allows")  # fmt: skip
-        tips = FINGER_LENGTH / 2 + LEVEL_BELOW if self.is_level() else FINGER_LENGTH
+        tips = LEVEL_DROP + LEVEL_BELOW if self.is_level() else TIPS_DROP
         if cap + BASE_HEIGHT - tips < FLOOR_CLEARANCE:
             raise PrimitiveError(
                 "unreachable", f"{self.at} is too low: the fingers would drag on the floor to reach in"
@@ -346,23 +386,50 @@ class Workspace:
 
     def _under_ceiling(self, ceiling_z: float) -> float:
         """The highest lift target that keeps the hand, and what it carries, under a ceiling
-        ``ceiling_z`` high, metres. A hanging hand's palm and carriage stand HAND_HEIGHT above
-        the wrist; a level hand's top is the beam, level with the wrist, or a load held taller."""
+        ``ceiling_z`` high, metres. A hanging hand's top is HAND_HEIGHT over the beam; a level
+        hand's is the beam, LEVEL_DROP over the grip, or a load held taller."""
         if not self.is_level():
             return ceiling_z - HAND_HEIGHT - CEILING_CLEARANCE - BASE_HEIGHT
-        above = self.reach_about_grip()[1] - FINGER_LENGTH / 2  # over the wrist: the beam, or a taller load
+        above = self.reach_about_grip()[1] - LEVEL_DROP  # over the beam's centre line: its top, or a taller load
         return ceiling_z - above - CEILING_CLEARANCE - BASE_HEIGHT
 
+    def pitch_in_place(self, pitch: float, blocked_ok: tuple[str, ...] = ()) -> None:
+        """Turns the wrist to ``pitch`` with the grip centre kept where it is: the hand swings
+        about the pitch axis (:func:`.robot.grip_offset`), so the base and the lift make up
+        the swing as the wrist turns (a pour tips the container in place)."""
+        pose = self.servo.pose()
+        p0 = pose.pitch
+        a0, d0 = grip_offset(p0)
+        hand = pose.yaw + pose.wrist  # the hand's forward axis
+
+        def at(f: float) -> dict[str, float]:
+            p = p0 + f * (pitch - p0)
+            a, d = grip_offset(p)
+            return {"pitch": p, "x": pose.x - (a - a0) * math.cos(hand), "y": pose.y - (a - a0) * math.sin(hand),
+                    "lift": pose.lift + d - d0}  # fmt: skip
+
+        self.servo.follow(at, self.servo.ramp_duration(**at(1.0)))
+        self.servo.move(**at(1.0), blocked_ok=blocked_ok)
+
     # -- the level hand ------------------------------------------------------------------
-    def needs_level(self, loc: str | None) -> bool:
+    def needs_level(self, loc: str | None, name: str | None = None) -> bool:
         """Whether the hand works at ``loc`` level (the wrist pitched LEVEL_PITCH): where the
-        room between its support and the roof over it is less than TOP_DOWN_ROOM, a hand
-        hanging from above cannot get its fingertips down to the support (a microwave)."""
+        room between its support and the roof over it is less than a hand hanging from above
+        needs (:func:`hanging_room`: TOP_DOWN_ROOM, or more to hold ``name``, a thing that
+        tall, there), it cannot get its fingertips down to the support (a microwave), or
+        cannot get over the thing's top (a vase under a shelf)."""
         place = self.world.places.get(loc) if loc is not None else None
         if place is None or place.ceiling_z is None or place.body is not None:
             return False
         support = place.release_z if place.release_z is not None else place.region.center[2]
-        return place.ceiling_z - support < TOP_DOWN_ROOM
+        need = hanging_room(self.height_of(name) if name is not None else 0.0)
+        return place.ceiling_z - support < need - 1e-6  # a shelf set for the hand has exactly that
+
+    def height_of(self, name: str) -> float:
+        """How tall an object or a prop is, metres (a prop without walls: PROP_FLAT_HEIGHT)."""
+        if name in self.world.objects:
+            return float(self.world.object_specs[name].extents[2])
+        return float(self.world.places[name].rim_z or PROP_FLAT_HEIGHT)
 
     def is_level(self) -> bool:
         """Whether the wrist is pitched level now (LEVEL_PITCH, within LEVEL_TOLERANCE)."""
@@ -385,8 +452,18 @@ class Workspace:
         """How far the hand and what it holds reach below and above the grip centre now, metres."""
         below, above = self._load_extent()
         if self.is_level():
-            return max(LEVEL_BELOW, below), max(FINGER_LENGTH / 2 + ARM_HALF, above)
-        return max(FINGER_LENGTH / 2, below), max(FINGER_LENGTH / 2 + HAND_HEIGHT, above)
+            return max(LEVEL_BELOW, below), max(LEVEL_DROP + ARM_HALF, above)
+        return max(FINGER_LENGTH / 2, below), max(GRIP_DROP + HAND_HEIGHT, above)
+
+    def beam_floor(self, loc: str | None) -> float | None:
+        """The lowest lift target at which the beam, running out over the walls of ``loc``,
+        clears them by BEAM_CLEARANCE, metres; None where no walls stand in its way (no
+        walls, or a cavity's, entered from the front under its roof). The hand reaches
+        TIPS_DROP below the beam, so it reaches no deeper into a bin than that."""
+        if loc is None or self.world.places[loc].ceiling_z is not None:
+            return None
+        rim = self.rim_top(loc)
+        return None if rim is None else rim + BEAM_CLEARANCE + ARM_HALF - BASE_HEIGHT
 
     def rim_top(self, loc: str) -> float | None:
         """Height of the top of a place's walls now, metres (a prop's move with it); None without walls."""

@@ -40,7 +40,6 @@ from cando_sim.physics.dimensions import (
     BIN_FLOOR_HALF,
     BIN_HEADROOM,
     BIN_INSET,
-    BIN_RIM,
     BIN_WALL,
     BRACKET_REACH,
     CAVITY_INSET,
@@ -84,8 +83,8 @@ from cando_sim.physics.dimensions import (
     SHELF_COLUMN_WIDTH,
     SHELF_FIXTURE_DEPTH,
     SHELF_FRAME_ROOM,
-    SHELF_HAND_ROOM,
     SHELF_HEADROOM_GAP,
+    SHELF_ITEM_ROOM,
     SHELF_MAX_SPACING,
     SHELF_MIN_LEVELS,
     SHELF_ROOF_ROOM,
@@ -112,7 +111,15 @@ from cando_sim.physics.dimensions import (
     open_bin_floor_z,
 )
 from cando_sim.physics.drawers import build_drawer, region_bounds, with_room
-from cando_sim.physics.furniture import SHELF_PITCH, Margins, build_piece, dress, margins, shelf_ceiling
+from cando_sim.physics.furniture import (
+    BOARD_THICKNESS,
+    SHELF_PITCH,
+    Margins,
+    build_piece,
+    dress,
+    margins,
+    shelf_ceiling,
+)
 from cando_sim.physics.layout import (
     OBJECT_GAP,
     REACH_DEPTH,
@@ -453,6 +460,21 @@ class _WorldBuilder:
         self.footprint_of = {o: ((h[0], h[1]) if self.turned[o] else (h[1], h[0])) for o, h in self.obj_half.items()}
         specs = {loc: self._spec_of(loc, "location") for loc in scene.locations}
         self.loc_specs = {loc: s if loc in scene.portable else _front_opening(s) for loc, s in specs.items()}
+        # A rod (an umbrella, a broom) that starts in an open bin narrower than it is long and
+        # at least half as deep stands on its end there, leaning on nothing, as in a home.
+        for loc, objs in self.contents.items():
+            if loc in scene.portable or not _is_open_bin(self.loc_specs[loc]):
+                continue
+            bin_half = _half(self.loc_specs[loc])
+            for o in objs:
+                spec = self.obj_specs[o]
+                length = 2 * max(self.obj_half[o])
+                if spec.shape in ("cylinder", "capsule") and spec.axis != "z" and length > 2 * min(bin_half[:2]) \
+                        and 2 * bin_half[2] >= length / 2:  # fmt: skip
+                    self.obj_specs[o] = dataclasses.replace(spec, axis="z")
+                    self.obj_half[o] = _half(self.obj_specs[o])
+        self.turned = {o: h[0] > h[1] for o, h in self.obj_half.items()}
+        self.footprint_of = {o: ((h[0], h[1]) if self.turned[o] else (h[1], h[0])) for o, h in self.obj_half.items()}
 
         # A nested place (a tray on the counter) stands in its holder's row, as an object
         # would, and no stand of its own; a place the goal puts somewhere takes room there.
@@ -882,6 +904,18 @@ def _needed_controls(scene: Scene, entity: str, spec) -> list[str]:
     return flags
 
 
+def _is_open_bin(spec) -> bool:
+    """Whether a location's spec is built as an open-topped bin (no cavity, no drawer)."""
+    return spec.kind == "container" and not _is_drawer(spec) and not spec.attributes.get("cavity_m")
+
+
+def _hand_room(tallest: float) -> float:
+    """Room a hand hanging from above needs over a shelf whose tallest thing is ``tallest``, metres."""
+    from cando_sim.physics.workspace import hanging_room  # the workspace imports this module
+
+    return hanging_room(tallest)
+
+
 def _support_height(spec) -> float:
     """Height of a fixture's support face, metres: its ``support_height_m`` (a seat's), else its top
     (a wall-mounted one's above its ``mount_height_m``). Never lowered: a place too high for the
@@ -945,7 +979,7 @@ def _control_height(spec, kind: str) -> float | None:
     if spec.attributes.get("cavity_m"):
         return height  # on top
     if kind == "container":
-        return max(CONTROL_MIN_Z, open_bin_floor_z(height) - CONTROL_BELOW_BIN_FLOOR)
+        return max(CONTROL_MIN_Z, open_bin_floor_z(height, spec.attributes.get("basin_m")) - CONTROL_BELOW_BIN_FLOOR)
     return max(CONTROL_MIN_Z, height - CONTROL_BELOW_TOP)
 
 
@@ -1005,8 +1039,9 @@ def _build_fixture(
         return _build_drawer(frame, loc, spec, kind, placement, fp)
     if kind == "container" and not spec.attributes.get("cavity_m"):
         # An open-topped bin: a floor and four low walls, contents rest inside on its floor.
-        wall, rim = BIN_WALL, BIN_RIM
-        floor_z = open_bin_floor_z(float(_half(spec)[2] * 2))
+        height = float(_half(spec)[2] * 2)
+        floor_z = open_bin_floor_z(height, spec.attributes.get("basin_m"))
+        wall, rim = BIN_WALL, max(height - floor_z, 2 * BIN_FLOOR_HALF)  # the walls rise from the floor to the rim
         frame.add("geom", name=f"{frame.name}_body", type="box", size=(depth / 2, width / 2, floor_z / 2),
                   pos=(0, 0, floor_z / 2), rgba=rgba)  # fmt: skip
         g = frame.add("geom", name=f"{frame.name}_floor", type="box", size=(depth / 2, width / 2, BIN_FLOOR_HALF),
@@ -1037,8 +1072,9 @@ def _build_fixture(
     form = "block" if attrs.get("tilt_deg") or attrs.get("clearance_m") else _form(spec)
     full = 2 * _half(spec)[2]
     # A bookcase's board above its contents is set for the tallest of them and the hand over it,
-    # as adjustable shelves are (and a fridge's shelves here).
-    headroom = max(SHELF_PITCH, tallest + SHELF_HAND_ROOM)
+    # as adjustable shelves are (at least its cited pitch). A fridge's shelves are spaced for
+    # their contents and a hand's room over them (SHELF_ITEM_ROOM), not for this robot's hand.
+    headroom = max(SHELF_PITCH, _hand_room(tallest) + BOARD_THICKNESS)
     supports = build_piece(frame, form, depth=depth, width=width, height=height, full_height=full, rgba=rgba,
                            friction=spec.material.friction, headroom=headroom)  # fmt: skip
     ceiling = shelf_ceiling(height, full, headroom) if form == "shelving" else None
@@ -1333,7 +1369,7 @@ def _build_shelves(
             return shelf.level
         return levels if shelf.position == "bottom" else 1 if shelf.position == "top" else (levels + 1) // 2
 
-    spacing = float(np.clip(tallest + SHELF_HAND_ROOM, SHELF_SPACING, SHELF_MAX_SPACING))
+    spacing = float(np.clip(tallest + SHELF_ITEM_ROOM, SHELF_SPACING, SHELF_MAX_SPACING))
     height = SHELF_BOTTOM + spacing * levels + SHELF_ROOF_ROOM
     wall, board = SHELF_WALL, SHELF_BOARD_HALF
     for k, (x, y, sx, sy, sz, z) in enumerate((

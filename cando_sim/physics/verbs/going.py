@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from cando_sim.physics.errors import PrimitiveError
-from cando_sim.physics.robot import BASE_HEIGHT, FINGER_LENGTH
+from cando_sim.physics.robot import BASE_HEIGHT, lift_for
 from cando_sim.physics.workspace import TRAVEL_LIFT
 from cando_sim.scene import label_of
 
@@ -66,7 +66,7 @@ def _travel_lift(ctrl: Controller) -> float:
         half = spec.extents[2] / 2 if spec is not None else 0.03
         grip_z = float(ctrl.physics.bind(ctrl.robot.grip_site).xpos[2])
         tips_above = grip_z - (pos[2] - half)  # grip to bottom
-        lift = max(lift, CARRY_FLOOR_CLEARANCE + tips_above + FINGER_LENGTH / 2 - BASE_HEIGHT)
+        lift = max(lift, lift_for(CARRY_FLOOR_CLEARANCE + tips_above, ctrl.servo.pose().pitch))
         # A load is never lowered on the way: going down only shakes a pinched thing loose.
         lift = max(lift, ctrl.servo.pose().lift)
     return float(min(lift, ctrl.robot.lift_range[1] - BASE_HEIGHT))

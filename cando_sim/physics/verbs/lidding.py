@@ -16,7 +16,7 @@ from cando_sim.physics import limits
 from cando_sim.physics.controls import HANDLE_RADIUS, LID_SWING_RAD, control_value
 from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.motion import lid_label
-from cando_sim.physics.robot import ARM_RANGE, BASE_HEIGHT, FINGER_LENGTH, ROBOT_CONTYPE
+from cando_sim.physics.robot import ARM_RANGE, BASE_HEIGHT, FINGER_LENGTH, ROBOT_CONTYPE, TIPS_DROP, lift_for
 from cando_sim.physics.workspace import HOVER, JAW_MARGIN, RIM_CLEARANCE
 from cando_sim.scene import label_of
 
@@ -75,7 +75,7 @@ def lift_lid(ctrl: Controller, control, entity: str, value: bool) -> None:
     # Up until the fingertips clear the bar however it turns on its pin, then back.
     bar_z = float(physics.bind(control.grasp).xpos[2])
     tips = bar_z + float(physics.bind(control.grasp).size[1]) + RIM_CLEARANCE
-    servo.move(lift=space.bounded(max(servo.pose().lift, tips + FINGER_LENGTH - BASE_HEIGHT)), blocked_ok=("lift",))
+    servo.move(lift=space.bounded(max(servo.pose().lift, tips + TIPS_DROP - BASE_HEIGHT)), blocked_ok=("lift",))
     servo.move(arm=ARM_RANGE[0])
     if control_value(physics, control) != value:
         q = math.degrees(float(np.ravel(joint.qpos)[0]))
@@ -99,10 +99,10 @@ def _grasp(ctrl: Controller, control, bar: np.ndarray, facing: np.ndarray) -> No
     where the arm is :data:`SHUT_ARM` out with the lid shut (so it has the lid's depth to go)."""
     servo, space, physics = ctrl.servo, ctrl.space, ctrl.physics
     grip_z = bar[2] - _half_height(physics, control) - BAR_TIP_DEPTH + FINGER_LENGTH / 2
-    lift_at = grip_z + FINGER_LENGTH / 2 - BASE_HEIGHT
+    lift_at = lift_for(grip_z)
     base = _shut_bar(physics, control) - facing * SHUT_ARM
     # Over the lid's top edge: a lid lifted past upright has its bar on its far side.
-    over = _lid_top(physics, control) + RIM_CLEARANCE + FINGER_LENGTH - BASE_HEIGHT
+    over = _lid_top(physics, control) + RIM_CLEARANCE + TIPS_DROP - BASE_HEIGHT
     hover = space.bounded(max(lift_at + HOVER, over))
     servo.move(lift=max(hover, servo.pose().lift))
     servo.move(yaw=space.face(math.atan2(facing[1], facing[0])))

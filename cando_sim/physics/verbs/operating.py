@@ -30,10 +30,17 @@ from cando_sim.physics.controls import (
 )
 from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.motion import drawer_label
-from cando_sim.physics.robot import ARM_RANGE, BASE_HEIGHT, FINGER_HALF_DEPTH, FINGER_LENGTH, ROBOT_CONTYPE
+from cando_sim.physics.robot import (
+    ARM_RANGE,
+    FINGER_HALF_DEPTH,
+    FINGER_LENGTH,
+    LEVEL_PITCH,
+    ROBOT_CONTYPE,
+    lift_for,
+)
 from cando_sim.physics.verbs.lidding import lift_lid
 from cando_sim.physics.verbs.sliding import DRAWER_SEAT_M, push_shut, shut_handle, stopped_by
-from cando_sim.physics.workspace import HOVER, JAW_MARGIN, RIM_CLEARANCE
+from cando_sim.physics.workspace import HOVER, JAW_MARGIN, LEVEL_AHEAD, RIM_CLEARANCE
 from cando_sim.scene import label_of
 
 if TYPE_CHECKING:
@@ -119,7 +126,7 @@ def operate(ctrl: Controller, entity: str, flag: str, value: bool) -> None:
     else:
         grip_z = target[2] - HANDLE_HALF_HEIGHT - HANDLE_TIP_DEPTH + FINGER_LENGTH / 2
         width = 2 * HANDLE_RADIUS
-    lift_at = grip_z + FINGER_LENGTH / 2 - BASE_HEIGHT
+    lift_at = lift_for(grip_z)
     if control.kind == "door":
         # The robot faces the handle square to the door, however far it is swung.
         out = _door_normal(ctrl, control)
@@ -141,13 +148,19 @@ def operate(ctrl: Controller, entity: str, flag: str, value: bool) -> None:
     servo.move(yaw=space.face(heading))
     servo.move(x=bx, y=by)
     servo.move(lift=hover)
-    heading, arm = space.aim(target[:2])
-    # Knobs and handle bars are round: close across the approach, the fingers pass either side.
-    servo.move(yaw=heading, wrist=0.0, pitch=0.0, grip=width / 2 + JAW_MARGIN)
-    servo.move(arm=arm)
-    servo.descend(lift_at)
-    servo.move(grip=0.0, blocked_ok=("grip",))
-    servo.wait(0.2)
+    _close_on(ctrl, target[:2], lift_at, width)
+    if control.kind == "door" and servo.pose().grip < HANDLE_RADIUS / 2:
+        # The jaws closed on nothing: the fingers knocked the free-swinging door as they reached
+        # in. Open, draw back, and reach again for the handle where it is now, square to the door.
+        servo.move(grip=width / 2 + JAW_MARGIN, blocked_ok=("grip",))
+        servo.move(arm=ARM_RANGE[0], blocked_ok=("arm",))
+        servo.move(lift=hover, blocked_ok=("lift",))
+        target = np.array(geom.xpos)
+        out = _door_normal(ctrl, control)
+        stand = target[:2] + SWING_STANDOFF * out
+        servo.move(yaw=space.face(math.atan2(-out[1], -out[0])))
+        servo.move(x=float(stand[0]), y=float(stand[1]))
+        _close_on(ctrl, target[:2], lift_at, width)
     q = float(np.ravel(joint.qpos)[0])
     stop = None  # what stopped a door's swing
     if control.kind == "knob":
@@ -228,10 +241,39 @@ def _round_the_door(ctrl: Controller, control, *, then_out: float = 0.0) -> None
     # Along the door's own line, past its free edge: from there both its sides are open.
     end = _past_free_edge(ctrl, control)
     ctrl.servo.move(arm=ctrl.space.stowed_arm())  # what the hand holds kept clear of the mast
+    if ctrl.space.is_level():
+        # A level hand sticks out ahead of the base: led the way the base goes, it keeps to
+        # the base's path, not sweeping into the door beside it.
+        here = _back_off(ctrl)
+        ctrl.servo.move(yaw=ctrl.space.face(math.atan2(end[1] - here[1], end[0] - here[0])))
     ctrl.servo.move(x=float(end[0]), y=float(end[1]))
     if then_out:
         out = end + _door_normal(ctrl, control) * then_out
         ctrl.servo.move(x=float(out[0]), y=float(out[1]))
+
+
+def _close_on(ctrl: Controller, xy: np.ndarray, lift_at: float, width: float) -> None:
+    """Reaches the open jaws over a knob or a handle bar ``width`` across at ``xy``, comes down
+    to ``lift_at`` and closes them. Both are round: the jaws close across the approach, the
+    fingers passing either side."""
+    servo = ctrl.servo
+    heading, arm = ctrl.space.aim(xy)
+    servo.move(yaw=heading, wrist=0.0, pitch=0.0, grip=width / 2 + JAW_MARGIN)
+    servo.move(arm=arm)
+    servo.descend(lift_at)
+    servo.move(grip=0.0, blocked_ok=("grip",))
+    servo.wait(0.2)
+
+
+def _back_off(ctrl: Controller) -> np.ndarray:
+    """Backs the base straight off by as far as a level hand and its load stick out ahead of it,
+    so it can turn without sweeping them into what they were at; returns where the base is then."""
+    servo = ctrl.servo
+    pose = servo.pose()
+    back = LEVEL_AHEAD + max(FINGER_LENGTH / 2, ctrl.space.held_half())
+    to = np.array([pose.x, pose.y]) - back * np.array([math.cos(pose.yaw), math.sin(pose.yaw)])
+    servo.move(x=float(to[0]), y=float(to[1]))
+    return to
 
 
 def _past_free_edge(ctrl: Controller, control) -> np.ndarray:
@@ -344,16 +386,27 @@ def _push_shut(ctrl: Controller, control, entity: str) -> None:
     edge = _past_free_edge(ctrl, control)
     stand = edge + clear
     along = edge - np.array(joint.xanchor)[:2]  # hinge -> free edge
-    lift = space.bounded(float(push_z) + FINGER_LENGTH / 2 - BASE_HEIGHT)
+    level = space.is_level()
+    lift = space.bounded(lift_for(float(push_z), LEVEL_PITCH if level else 0.0))
     # Raised first, so the load clears what stands low on the way round.
     servo.move(lift=max(lift, servo.pose().lift), blocked_ok=("lift",))
-    if _behind(ctrl, control):
+    behind = _behind(ctrl, control)
+    if behind:
         _round_the_door(ctrl, control)
     servo.move(arm=space.stowed_arm())
+    if level:
+        # A level hand and its load stick out ahead of the base: turned away from the door (backed
+        # off first unless it just came round it), the base's move does not sweep them into it, and
+        # the last turn, on this side of the door's line, swings them round on this side.
+        if not behind:
+            _back_off(ctrl)
+        servo.move(yaw=space.face(math.atan2(out[1], out[0])))
     servo.move(x=float(stand[0]), y=float(stand[1]))
     servo.move(yaw=space.face(math.atan2(-along[1], -along[0])), lift=lift, blocked_ok=("lift",))
     # Reach back along the face to near the free edge, then lean in until the load touches it.
-    servo.move(arm=DOOR_PASSING_M + PUSH_INSET, blocked_ok=("arm",))
+    servo.move(
+        arm=max(ARM_RANGE[0], DOOR_PASSING_M + PUSH_INSET - (LEVEL_AHEAD if level else 0.0)), blocked_ok=("arm",)
+    )
     lean = stand - out * (PUSH_GAP + PUSH_PRESS)
     servo.move(x=float(lean[0]), y=float(lean[1]), blocked_ok=("x", "y"))
     stop = _swing(ctrl, control, 0.0)

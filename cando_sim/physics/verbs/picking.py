@@ -13,8 +13,26 @@ from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.judge import read_state
 from cando_sim.physics.motion import FLAT_HEIGHT
 from cando_sim.physics.regions import region_of
-from cando_sim.physics.robot import ARM_RANGE, BASE_HEIGHT, FINGER_HALF_DEPTH, FINGER_LENGTH, LEVEL_PITCH
-from cando_sim.physics.workspace import ARM_HALF, FINGER_THICKNESS, JAW_MARGIN, LEVEL_BELOW, PALM_REACH, TRAVEL_LIFT
+from cando_sim.physics.robot import (
+    ARM_RANGE,
+    BASE_HEIGHT,
+    FINGER_HALF_DEPTH,
+    FINGER_LENGTH,
+    GRIP_DROP,
+    LEVEL_PITCH,
+    lift_for,
+)
+from cando_sim.physics.workspace import (
+    ARM_CLEARANCE,
+    ARM_HALF,
+    FINGER_THICKNESS,
+    FINGERTIP_CLEARANCE,
+    JAW_MARGIN,
+    LEVEL_AHEAD,
+    LEVEL_BELOW,
+    PALM_REACH,
+    TRAVEL_LIFT,
+)
 from cando_sim.physics.world import BIN_INSET, PROP_REGION_SHRINK
 from cando_sim.scene import label_of
 
@@ -23,8 +41,6 @@ if TYPE_CHECKING:
 
 __all__ = ["pick"]
 
-#: Lowest point of the fingertips above a support while grasping, metres.
-FINGERTIP_CLEARANCE = 0.003
 #: Things thinner than FLAT_HEIGHT are pinched with the fingertips this far above the support, metres.
 FLAT_TIP_CLEARANCE = 0.0015
 #: Round things are tried from this many directions over half a turn.
@@ -35,8 +51,6 @@ OBSTACLE_RADIUS = 0.5
 JAW_ROOM = 0.03
 #: How far the robot lifts a grasped object off its support, metres.
 LIFT_OFF = 0.12
-#: The wrist and arm stay this far above a grasped object's top, metres.
-ARM_CLEARANCE = 0.02
 #: How far a level hand lifts a grasped thing off its support (under a roof: less), metres.
 LEVEL_LIFT_OFF = 0.03
 #: A level hand's pads must close on at least this much of a thing's height, metres: its palm
@@ -71,11 +85,11 @@ def pick(ctrl: Controller, name: str, bound_for: str | None = None) -> None:
     # The robot's limits are judged at the thing, before the approach: not at where this
     # robot's hand, coming in from above, has to be.
     limits.check_pick(ctrl, name, spec, float(bottom), float(bottom + ex[2]))
-    if space.needs_level(space.at) or space.needs_level(bound_for):
+    if space.needs_level(space.at, name) or space.needs_level(bound_for, name):
         _pick_level(ctrl, name, body, spec, pos, yaw, ex, float(bottom))
         return
-    # Grasp at mid-height, but high enough that the arm (level with the wrist) passes
-    # over the object's top, and never so low that the fingertips hit the support.
+    # Grasp at mid-height, but high enough that the palm (at the fingers' root) passes over
+    # the object's top, and never so low that the fingertips hit the support.
     top_of = bottom + ex[2]
     if any(c.joint.parent.parent is body for c in world.controls.values()):
         top_of += 2 * KNOB_HALF_HEIGHT  # a dial on top of it (a kettle's switch)
@@ -84,9 +98,22 @@ def pick(ctrl: Controller, name: str, bound_for: str | None = None) -> None:
     grip_z = max(pos[2], top_of + ARM_CLEARANCE - FINGER_LENGTH / 2, bottom + FINGER_LENGTH / 2 + tips_up)
     if spec is None:
         grip_z = bottom + FINGER_LENGTH / 2 + FINGERTIP_CLEARANCE
-    lift_at = grip_z + FINGER_LENGTH / 2 - BASE_HEIGHT
-    # The arm descends level with the wrist: keep its line off anything taller than that.
-    bx, by, heading, arm = space.work_pose(pos[:2], height=grip_z + FINGER_LENGTH / 2 - ARM_HALF, skip=name)
+    lift_at = lift_for(grip_z)
+    # The beam runs out over the walls of what holds the thing, and the fingertips reach
+    # TIPS_DROP below it: deeper down, a thing tall enough is held higher up, else out of reach.
+    inside = read_state(world, physics, ctrl.facts).location_of(name)
+    floor = space.beam_floor(inside)
+    if floor is not None and lift_at < floor:
+        top = bottom + ex[2]
+        grip_z = floor + BASE_HEIGHT - GRIP_DROP
+        if grip_z - FINGER_LENGTH / 2 > top - limits.GRASP_OVERLAP_M:
+            rim = space.rim_top(inside)
+            raise PrimitiveError("out_of_reach", f"{label_of(name)} lies in {label_of(inside)} with its top "
+                                 f"{rim - top:.2f} m below its rim ({rim:.2f} m): with the beam over the rim, "
+                                 f"the fingertips reach down to {grip_z - FINGER_LENGTH / 2:.2f} m")  # fmt: skip
+        lift_at = floor
+    # The beam descends GRIP_DROP over the grip: keep its line off anything taller than that.
+    bx, by, heading, arm = space.work_pose(pos[:2], height=grip_z + GRIP_DROP - ARM_HALF, skip=name)
     close_axis, width = _jaw_axis(ctrl, name, pos, yaw, ex, spec, across=heading + math.pi / 2)
     top = bottom + ex[2] if spec is not None else bottom + 0.03
     region = region_of(world, physics, space.at)
@@ -158,19 +185,19 @@ def _pick_level(ctrl: Controller, name: str, body, spec, pos, yaw: float, ex, bo
     if walls is not None and walls > grip_z - FINGER_HALF_DEPTH:
         raise PrimitiveError("unreachable", f"{label_of(name)} is inside the walls of {inside} (up to {walls:.2f} m): "
                              f"the level hand it takes cannot reach in past them")  # fmt: skip
-    lift_at = grip_z + FINGER_LENGTH / 2 - BASE_HEIGHT
+    lift_at = lift_for(grip_z, LEVEL_PITCH)
     bx, by, heading, _ = space.work_pose(pos[:2])
     servo.move(arm=ARM_RANGE[0])
     servo.move(yaw=space.face(heading))
     servo.move(x=bx, y=by)
-    heading, arm = space.aim(pos[:2])
+    heading, arm = space.aim(pos[:2], ahead=LEVEL_AHEAD)
     round_ = _is_round(spec, ex)
     across, along = _extent(ex, yaw, heading + math.pi / 2, round_), _extent(ex, yaw, heading, round_)
     if across / 2 + JAW_MARGIN > ctrl.robot.finger_range[1]:
         raise PrimitiveError("unreachable", f"{name} is {across:.2f} m across the level jaws; they open to "
                              f"{2 * ctrl.robot.finger_range[1]:.2f} m")  # fmt: skip
-    # The hand turns level over the base, clear of everything, then comes down (or up) to the
-    # thing's height, under the roof where there is one.
+    # The hand turns level over the base, clear of everything (its grip swings LEVEL_AHEAD
+    # forward), then comes down (or up) to the thing's height, under the roof where there is one.
     servo.move(yaw=heading, wrist=0.0, pitch=LEVEL_PITCH, grip=across / 2 + JAW_MARGIN)
     servo.move(lift=space.below_ceiling(space.bounded(lift_at), need=lift_at))
     # The fingers pass either side; the palm stops short of the near side of a deep thing.

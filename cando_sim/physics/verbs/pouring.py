@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from cando_sim.physics.errors import PrimitiveError
-from cando_sim.physics.robot import BASE_HEIGHT, FINGER_LENGTH, LEVEL_PITCH
+from cando_sim.physics.robot import LEVEL_PITCH, lift_for
 from cando_sim.physics.workspace import WRIST_LIMIT
 from cando_sim.physics.world import PROP_REGION_SHRINK
 from cando_sim.scene import label_of
@@ -65,7 +65,7 @@ def pour(ctrl: Controller, target: str) -> None:
     width = max(spec.extents[:2]) if spec is not None else 2 * world.places[held].region.half[0]
     swing = math.hypot(width / 2, max(hang + height / 2, mouth))
     grip_z = t_top + POUR_CLEARANCE + swing
-    lift_at = grip_z + FINGER_LENGTH / 2 - BASE_HEIGHT
+    lift_at = lift_for(grip_z, LEVEL_PITCH if space.is_level() else 0.0)
     servo.move(lift=max(servo.pose().lift, space.bounded(lift_at)))
     # Tip sideways, across the arm: tipped along it, the container's back would rise into
     # the arm's beam behind the wrist. So the jaw (pitch) axis goes along the arm, a wrist
@@ -91,7 +91,7 @@ def pour(ctrl: Controller, target: str) -> None:
     # Tipped by POUR_PITCH from how the hand holds it (hanging, or level out of a microwave):
     # the container stands upright in either grasp.
     held_pitch = LEVEL_PITCH if space.is_level() else 0.0
-    servo.move(pitch=held_pitch + POUR_PITCH, blocked_ok=("pitch",))
+    space.pitch_in_place(held_pitch + POUR_PITCH, blocked_ok=("pitch",))
     servo.wait(0.5)
     mat = np.array(physics.bind(body).xmat).reshape(3, 3)
     tilt = math.acos(float(np.clip(mat[2, 2], -1.0, 1.0)))
@@ -99,7 +99,7 @@ def pour(ctrl: Controller, target: str) -> None:
     # prop's origin at its base (where its height is twice its walls).
     lip = np.array(physics.bind(body).xpos) + mat[:, 2] * (height / 2)
     over = np.linalg.norm(lip[:2] - tpos[:2]) <= t_radius + POUR_MARGIN and lip[2] > t_top - 0.02
-    servo.move(pitch=held_pitch, blocked_ok=("pitch",))
+    space.pitch_in_place(held_pitch, blocked_ok=("pitch",))
     servo.move(wrist=now, blocked_ok=("wrist",))
     servo.wait(0.3)
     servo.move(arm=space.stowed_arm())

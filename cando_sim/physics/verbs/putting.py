@@ -13,12 +13,15 @@ from cando_sim.physics.layout import Region
 from cando_sim.physics.motion import DROP_INTO_MAX
 from cando_sim.physics.outlines import outline_of, rect_gap
 from cando_sim.physics.regions import region_of
-from cando_sim.physics.robot import ARM_OFFSET, ARM_RANGE, BASE_HEIGHT, FINGER_LENGTH
+from cando_sim.physics.robot import ARM_OFFSET, ARM_RANGE, BASE_HEIGHT, FINGER_LENGTH, LEVEL_PITCH, TIPS_DROP, lift_for
 from cando_sim.physics.workspace import (
     ARM_HALF,
     FINGER_THICKNESS,
     FLOOR_CLEARANCE,
     JAW_MARGIN,
+    LEVEL_AHEAD,
+    LEVEL_DROP,
+    RELEASE_HEIGHT,
     RIM_CLEARANCE,
     WRIST_LIMIT,
 )
@@ -30,8 +33,6 @@ if TYPE_CHECKING:
 
 __all__ = ["put"]
 
-#: An object is released this high above its support, metres.
-RELEASE_HEIGHT = 0.008
 #: A held thing turns only once its far corner clears the mast by this much, metres.
 TURN_CLEARANCE = 0.05
 #: A put on a magnetic strip lets go this far in front of its face, metres.
@@ -55,7 +56,7 @@ def put(ctrl: Controller, name: str) -> None:
     _check(ctrl, name)
     world, physics, servo, space = ctrl.world, ctrl.physics, ctrl.servo, ctrl.space
     name = ctrl.holding  # the instance in the jaws, whichever way it was written
-    if space.needs_level(space.at) and not space.is_level():
+    if space.needs_level(space.at, name) and not space.is_level():
         raise PrimitiveError("unreachable", f"no room for a hand from above in {space.at}: it holds {label_of(name)} "
                              f"from above, and only a level grasp, chosen at the pick when the plan says where the "
                              f"thing goes next, gets in")  # fmt: skip
@@ -98,24 +99,29 @@ def put(ctrl: Controller, name: str) -> None:
     # coming in from above, has to be.
     height = spec.extents[2] if spec is not None else 0.03
     limits.check_put(ctrl, name, support, support + height)
-    lift_at = support + bottom_offset + RELEASE_HEIGHT + hang + FINGER_LENGTH / 2 - BASE_HEIGHT
+    lift_at = lift_for(support + bottom_offset + RELEASE_HEIGHT + hang, LEVEL_PITCH if level else 0.0)
     walls = _walls(ctrl, region)
     wide = max(fingers) > walls[0] if place.round else fingers[0] > walls[0] or fingers[1] > walls[1]
     if place.rim_z is not None and wide and place.ceiling_z is None:
         # The open jaws do not fit inside the walls (a portion of rice in a bowl): let go
         # with the fingertips just over the rim rather than wedge them in. (A cavity's
         # walls reach its roof: there is no rim over them to let go from.)
-        tips = FINGER_LENGTH / 2 + space.reach_about_grip()[0] if level else FINGER_LENGTH
+        tips = LEVEL_DROP + space.reach_about_grip()[0] if level else TIPS_DROP
         lift_at = max(lift_at, space.rim_top(space.at) + RIM_CLEARANCE + tips - BASE_HEIGHT)
-    wrist_z = lift_at + BASE_HEIGHT
-    bx, by, heading, arm = space.work_pose(spot, height=wrist_z - ARM_HALF, skip=name)
+    floor = None if level else space.beam_floor(space.at)
+    if floor is not None and lift_at < floor:
+        # A deep bin's floor is further down than the hand reaches with the beam over its
+        # walls: it lets go as low as it gets, and the thing falls the rest of the way.
+        lift_at = floor
+    beam_z = lift_at + BASE_HEIGHT
+    bx, by, heading, arm = space.work_pose(spot, height=beam_z - ARM_HALF, skip=name)
     tallest = max((z for z in space.tops(region, name)), default=region.center[2])
     carried_below = hang + bottom_offset  # how far the carried thing hangs below the grip centre
     below = max(0.0, carried_below - FINGER_LENGTH / 2)
     servo.move(lift=space.below_ceiling(space.hover(lift_at, clear_z=tallest, below=below), need=lift_at))
     servo.move(yaw=space.face(heading))
     servo.move(x=bx, y=by)
-    heading, arm = space.aim(spot)
+    heading, arm = space.aim(spot, ahead=LEVEL_AHEAD if level else 0.0)
     # The base turns by (heading - now) on the way; the wrist makes up the rest of ``turn``.
     wrist = servo.pose().wrist + turn - (heading - servo.pose().yaw)
     wrist = 0.0 if square else float(np.clip(wrist, -WRIST_LIMIT, WRIST_LIMIT))
@@ -144,12 +150,12 @@ def put(ctrl: Controller, name: str) -> None:
         # then turns to hang again over the base, clear of everything.
         servo.holding = None
         servo.move(arm=ARM_RANGE[0])
-        servo.move(lift=max(servo.pose().lift, FINGER_LENGTH + FLOOR_CLEARANCE - BASE_HEIGHT))
+        servo.move(lift=max(servo.pose().lift, TIPS_DROP + FLOOR_CLEARANCE - BASE_HEIGHT))
         servo.move(pitch=0.0)
         return
     # The fingertips rise past the top of what they let go before the arm draws back.
     placed_top = space.body_pose(body)[0][2] + (spec.extents[2] / 2 if spec is not None else 0.03)
-    servo.move(lift=space.hover(lift_at, clear_z=max(tallest, placed_top)))
+    servo.move(lift=space.below_ceiling(space.hover(lift_at, clear_z=max(tallest, placed_top))))
     servo.move(arm=ARM_RANGE[0])
     servo.holding = None
 

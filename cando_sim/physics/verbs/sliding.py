@@ -16,7 +16,7 @@ from cando_sim.physics import limits
 from cando_sim.physics.controls import HANDLE_RADIUS, control_value
 from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.motion import drawer_label
-from cando_sim.physics.robot import BASE_HEIGHT, FINGER_HALF_DEPTH, FINGER_LENGTH, ROBOT_CONTYPE
+from cando_sim.physics.robot import BASE_HEIGHT, FINGER_HALF_DEPTH, ROBOT_CONTYPE, TIPS_DROP
 from cando_sim.physics.workspace import RIM_CLEARANCE
 from cando_sim.scene import label_of
 
@@ -103,11 +103,11 @@ def push_shut(ctrl: Controller, control, entity: str) -> None:
     tips = z0 + PUSH_TIPS_UP * (z1 - z0)
     limits.check_control(ctrl, entity, float(tips))
     face = np.array(front.xpos)[:2] + out * 2 * half_t + along * side  # the front's face, beside the handle
-    lift = space.bounded(tips + FINGER_LENGTH - BASE_HEIGHT)
+    lift = space.bounded(tips + TIPS_DROP - BASE_HEIGHT)
     shut_face = face - out * q
     bx, by, heading, _ = space.work_pose(shut_face + out * ahead)
     # Raised over the drawer's carcass first, then out in front of the drawer and down.
-    over = z1 + RIM_CLEARANCE + FINGER_LENGTH - BASE_HEIGHT  # the front's top is the carcass's
+    over = z1 + RIM_CLEARANCE + TIPS_DROP - BASE_HEIGHT  # the front's top is the carcass's
     servo.move(lift=space.bounded(max(servo.pose().lift, over)), blocked_ok=("lift",))
     servo.move(arm=space.stowed_arm())
     servo.move(yaw=space.face(heading))

@@ -8,7 +8,7 @@ import numpy as np
 
 from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.regions import region_of
-from cando_sim.physics.robot import ARM_RANGE, BASE_HEIGHT, FINGER_LENGTH
+from cando_sim.physics.robot import ARM_RANGE, lift_for
 from cando_sim.physics.world import PUDDLE_RADIUS
 from cando_sim.scene import label_of
 
@@ -41,7 +41,7 @@ def wipe(ctrl: Controller, spill: str) -> None:
     surface = float(puddle[2])
     pos, _ = space.body_pose(body)
     hang = float(physics.bind(ctrl.robot.grip_site).xpos[2]) - pos[2]
-    lift_at = surface + spec.extents[2] / 2 - WIPE_PRESS + hang + FINGER_LENGTH / 2 - BASE_HEIGHT
+    lift_at = lift_for(surface + spec.extents[2] / 2 - WIPE_PRESS + hang)
     tallest = max((z for z in space.tops(region, tool)), default=region.center[2])
     bx, by, heading, _ = space.work_pose(puddle[:2])
     servo.move(lift=space.below_ceiling(space.hover(lift_at, clear_z=tallest)))
