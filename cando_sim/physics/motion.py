@@ -219,9 +219,7 @@ class Servo:
                 something, ``timeout`` when it stalls otherwise.
         """
         ctrl = self.physics.data.ctrl
-        start = {k: float(ctrl[self._act[k]]) for k in targets}
-        if "lift" in start:
-            start["lift"] -= self._lift_ff  # the ramp runs on the target; the feed-forward rides on it
+        start = self._ramp_start(targets)
         # A smooth (cosine) ramp, within SPEED and ACCEL: it starts and stops without a jerk
         # that would shake a grasped object loose.
         duration = self._duration(start, targets)
@@ -261,11 +259,15 @@ class Servo:
 
     def ramp_duration(self, **targets: float) -> float:
         """How long :meth:`move` takes to ramp the named joints from their commands to ``targets``, seconds."""
+        return self._duration(self._ramp_start(targets), targets)
+
+    def _ramp_start(self, targets) -> dict[str, float]:
+        """Where a ramp of the named joints starts: their commands now, the lift's without its feed-forward."""
         ctrl = self.physics.data.ctrl
         start = {k: float(ctrl[self._act[k]]) for k in targets}
         if "lift" in start:
-            start["lift"] -= self._lift_ff
-        return self._duration(start, targets)
+            start["lift"] -= self._lift_ff  # the ramp runs on the target; the feed-forward rides on it
+        return start
 
     def _duration(self, start: dict[str, float], targets: dict[str, float]) -> float:
         gentle = self._carry_scale()

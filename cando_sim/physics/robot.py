@@ -77,8 +77,6 @@ WRIST_DROP = 0.061
 HAND_REACH = 0.165
 #: The grip centre below the beam's centre line with the hand hanging, metres.
 GRIP_DROP = WRIST_DROP + HAND_REACH
-#: The fingers' root (where they leave the palm) below the beam with the hand hanging, metres.
-ROOT_DROP = GRIP_DROP - FINGER_LENGTH / 2
 #: The fingertips below the beam with the hand hanging, metres.
 TIPS_DROP = GRIP_DROP + FINGER_LENGTH / 2
 #: Half thickness of the beam's geom, metres.

@@ -92,14 +92,21 @@ FINGERTIP_CLEARANCE = 0.003
 RELEASE_HEIGHT = 0.008
 
 
+def hanging_grip(height: float, top: float | None = None, tips_up: float = FINGERTIP_CLEARANCE) -> float:
+    """How far above a thing's bottom a hand hanging from above grips it, metres: at the middle
+    of its ``height``, but high enough that the palm clears its ``top`` (its highest point, a
+    dial on it included; else its height), and never so low that the fingertips come nearer
+    the support than ``tips_up``."""
+    top = height if top is None else top
+    return max(height / 2, top + ARM_CLEARANCE - FINGER_LENGTH / 2, FINGER_LENGTH / 2 + tips_up)
+
+
 def hanging_room(height: float = 0.0) -> float:
     """Room a hand hanging from above needs between a support and the roof over it to take up
-    or set down a thing ``height`` tall there, metres: the grip as a pick makes it (at the
-    thing's middle, or higher so the palm clears its top, the fingertips just over the
-    support), RELEASE_HEIGHT more to set it down, the wrist up to the beam, what stands over
-    the beam and a clearance."""
-    grip = max(height / 2, height + ARM_CLEARANCE - FINGER_LENGTH / 2, FINGER_LENGTH / 2 + FINGERTIP_CLEARANCE)
-    return grip + RELEASE_HEIGHT + GRIP_DROP + HAND_HEIGHT + CEILING_CLEARANCE
+    or set down a thing ``height`` tall there, metres: the grip as a pick makes it
+    (:func:`hanging_grip`), RELEASE_HEIGHT more to set it down, the wrist up to the beam, what
+    stands over the beam and a clearance."""
+    return hanging_grip(height) + RELEASE_HEIGHT + GRIP_DROP + HAND_HEIGHT + CEILING_CLEARANCE
 
 
 #: A hand hanging from above needs this much room between a support and the roof over it to
@@ -442,9 +449,8 @@ class Workspace:
         body, spec = self.thing(self.servo.holding)
         pos, _ = self.body_pose(body)
         grip = float(self.physics.bind(self.world.robot.grip_site).xpos[2])
-        if spec is None:  # a prop: its body is at its base, its walls rim_z above it
-            rim = self.world.places[self.servo.holding].rim_z
-            return grip - float(pos[2]), float(pos[2]) + (rim or PROP_FLAT_HEIGHT) - grip
+        if spec is None:  # a prop: its body is at its base
+            return grip - float(pos[2]), float(pos[2]) + self.height_of(self.servo.holding) - grip
         half = spec.extents[2] / 2
         return grip - (float(pos[2]) - half), float(pos[2]) + half - grip
 

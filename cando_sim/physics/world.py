@@ -455,9 +455,6 @@ class _WorldBuilder:
         self.goal_contents = {loc: list(scene.goal.contents.get(loc, ())) for loc in scene.locations}
         self.obj_specs = {o: self._spec_of(label_of(o), "object") for o in scene.objects}
         self.obj_half = {o: _half(s) for o, s in self.obj_specs.items()}
-        # Long things lie with their long side along the front edge, inside the reachable strip.
-        self.turned = {o: h[0] > h[1] for o, h in self.obj_half.items()}
-        self.footprint_of = {o: ((h[0], h[1]) if self.turned[o] else (h[1], h[0])) for o, h in self.obj_half.items()}
         specs = {loc: self._spec_of(loc, "location") for loc in scene.locations}
         self.loc_specs = {loc: s if loc in scene.portable else _front_opening(s) for loc, s in specs.items()}
         # A rod (an umbrella, a broom) that starts in an open bin narrower than it is long and
@@ -473,6 +470,7 @@ class _WorldBuilder:
                         and 2 * bin_half[2] >= length / 2:  # fmt: skip
                     self.obj_specs[o] = dataclasses.replace(spec, axis="z")
                     self.obj_half[o] = _half(self.obj_specs[o])
+        # Long things lie with their long side along the front edge, inside the reachable strip.
         self.turned = {o: h[0] > h[1] for o, h in self.obj_half.items()}
         self.footprint_of = {o: ((h[0], h[1]) if self.turned[o] else (h[1], h[0])) for o, h in self.obj_half.items()}
 

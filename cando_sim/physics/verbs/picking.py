@@ -23,7 +23,6 @@ from cando_sim.physics.robot import (
     lift_for,
 )
 from cando_sim.physics.workspace import (
-    ARM_CLEARANCE,
     ARM_HALF,
     FINGER_THICKNESS,
     FINGERTIP_CLEARANCE,
@@ -32,6 +31,7 @@ from cando_sim.physics.workspace import (
     LEVEL_BELOW,
     PALM_REACH,
     TRAVEL_LIFT,
+    hanging_grip,
 )
 from cando_sim.physics.world import BIN_INSET, PROP_REGION_SHRINK
 from cando_sim.scene import label_of
@@ -95,7 +95,7 @@ def pick(ctrl: Controller, name: str, bound_for: str | None = None) -> None:
         top_of += 2 * KNOB_HALF_HEIGHT  # a dial on top of it (a kettle's switch)
     # Flat things (a knife, a card) are pinched with the fingertips almost on the support.
     tips_up = FINGERTIP_CLEARANCE if ex[2] >= FLAT_HEIGHT else min(FLAT_TIP_CLEARANCE, 0.15 * ex[2])
-    grip_z = max(pos[2], top_of + ARM_CLEARANCE - FINGER_LENGTH / 2, bottom + FINGER_LENGTH / 2 + tips_up)
+    grip_z = bottom + hanging_grip(ex[2], top_of - bottom, tips_up)
     if spec is None:
         grip_z = bottom + FINGER_LENGTH / 2 + FINGERTIP_CLEARANCE
     lift_at = lift_for(grip_z)
