@@ -41,8 +41,6 @@ CAVITY_INSET = 0.01
 #: It is a dial's bracket (8 cm, controls.BRACKET_HALF) and a centimetre either side, so the
 #: door's free edge swings clear of it.
 CONTROL_PANEL_MIN = 0.10
-#: A control panel's dials stand this far apart, down from CONTROL_BELOW_TOP under its top, metres.
-CONTROL_PANEL_PITCH = 0.07
 
 # -- floor patches (a rug, a room) --------------------------------------------------
 #: A surface thinner than this is a floor area (a rug, the ground), metres.

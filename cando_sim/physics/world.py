@@ -50,7 +50,6 @@ from cando_sim.physics.dimensions import (
     CONTROL_MAX_Z,
     CONTROL_MIN_Z,
     CONTROL_PANEL_MIN,
-    CONTROL_PANEL_PITCH,
     CONTROL_SHELF_Z,
     DRAWER_STANDOFF,
     DROP_HEIGHT,
@@ -827,10 +826,10 @@ class _WorldBuilder:
                                                     base_z=float(frame.pos[2]))  # fmt: skip
             flags = [f for f in flags if f != "open"]
         if panel:
-            # Dials down the control panel beside the door, as on any front from below its top.
-            for i, flag in enumerate(flags):
-                dz = CONTROL_BELOW_TOP + i * CONTROL_PANEL_PITCH
-                pos = (fp.depth / 2 + BRACKET_REACH, fp.width / 2 - panel / 2, z - dz)
+            # The dial on the control panel beside the door, CONTROL_BELOW_TOP under its top as on
+            # any front ("open" is the door, so "on" is the only flag left to a dial).
+            for flag in flags:
+                pos = (fp.depth / 2 + BRACKET_REACH, fp.width / 2 - panel / 2, z - CONTROL_BELOW_TOP)
                 self.controls[(flag, loc)] = add_knob(frame, name=next(names), pos=pos, bracket=True, entity=loc,
                                                       flag=flag)  # fmt: skip
             return
