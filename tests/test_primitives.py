@@ -183,6 +183,15 @@ def fern():
     return out
 
 
+def test_only_a_thing_that_holds_a_liquid_pours(fern):
+    from cando_sim.physics.verbs.pouring import holds_liquid
+
+    ctrl = fern["ctrl"]
+    assert holds_liquid(ctrl, "green watering can") == "water"  # its catalogue fill
+    assert holds_liquid(ctrl, "blue spray bottle") is None  # its water leaves by the nozzle
+    assert holds_liquid(ctrl, "potted fern") == "what was poured into it"  # the pour filled it
+
+
 @pytest.fixture(scope="module")
 def rice():
     """The rice put into a bowl (a prop), the bowl picked with it and put in the open microwave

@@ -20,8 +20,8 @@ from cando_sim.scene import Category, Goal, Scene, State
 
 #: The reasons a physical failure may carry: the primitives' own (precondition, motion) and the
 #: judge's check of each action's effect, or the unmet goal.
-REASONS = {"precondition", "slip", "drop", "misplaced", "toppled", "stuck", "missed", "collision", "blocked",
-           "unreachable", "timeout", "instability", "goal"}  # fmt: skip
+REASONS = {"precondition", "slip", "drop", "misplaced", "toppled", "stuck", "missed", "no_liquid", "collision",
+           "blocked", "unreachable", "timeout", "instability", "goal"}  # fmt: skip
 
 
 def _scene(obj: str, *, flags=None, goal_flags=None, where: str = "table") -> Scene:
@@ -167,6 +167,21 @@ def test_pour_tilts_the_held_container_and_fills_the_target(builtin):
     assert result.physical.success, (result.physical.failure, result.physical.detail)
     (pour,) = [s for s in result.physical.steps if s.action.startswith("pour(")]
     assert pour.action == "pour(empty steel tin)" and pour.agrees and pour.physical_ok
+
+
+def test_a_pour_with_a_spray_bottle_fails_physically_with_no_liquid_though_the_plan_is_valid(builtin):
+    # The A* plan of water_the_fern "waters" the fern with the spray bottle: symbolically any
+    # held thing pours. A spray bottle's water leaves only through its nozzle, so physics
+    # pours nothing and says which thing held none, at the pour, before the hand moves.
+    scene = next(s for s in builtin.scenes if s.id == "builtin/water_the_fern")
+    plan = ("go(back door shelf), pick(blue spray bottle), go(windowsill), pour(potted fern), go(back door shelf), "
+            "put(blue spray bottle), done()")  # fmt: skip
+    result = run_plan(scene, plan, seed=0, robot="ideal")
+    assert result.symbolic.valid
+    pour = result.physical.steps[3]
+    assert pour.action == "pour(potted fern)" and not pour.physical_ok and not pour.agrees
+    assert pour.reason == "no_liquid" and "blue spray bottle holds no liquid that pours" in pour.detail
+    assert result.physical.failed_step == 3 and result.physical.divergence_step == 3
 
 
 def test_a_physics_fault_is_a_verdict_not_a_crash():

@@ -1,7 +1,7 @@
-"""``CanDo-v10`` (``cando_sim.envs.ENV_ID``): the benchmark as a Gymnasium env, one primitive in physics a step.
+"""``CanDo-v11`` (``cando_sim.envs.ENV_ID``): the benchmark as a Gymnasium env, one primitive in physics a step.
 
 Make it with ``gymnasium.make(ENV_ID, ...)`` after ``import cando_sim``, or with
-``gymnasium.make("cando_sim:CanDo-v10", ...)`` without the import. The options are the
+``gymnasium.make("cando_sim:CanDo-v11", ...)`` without the import. The options are the
 keyword arguments of :class:`CanDoEnv`.
 
 Spaces:

@@ -15,7 +15,10 @@
 # furniture it is built as, from its parts (cando_sim/physics/furniture.py: table, desk, chair,
 # stool, sofa, bed, shelving, carcass); a surface without one is a solid block. attributes.handle marks a thing a hand
 # takes by a narrow part (a handle, a stem): robot profiles measure its grasp there
-# (cando_sim/physics/limits.py). A material's `deformable` (cloth, plush, foam) is pinched. Long things that lie down (bananas,
+# (cando_sim/physics/limits.py). attributes.fill names the liquid a thing holds that pours from it
+# (a kettle's water, a coffee jar's coffee): only a thing with one, or a portable place the scene
+# fills, pours (cando_sim/physics/verbs/pouring.py; a spray bottle's water leaves by its nozzle,
+# so it has none). Its mass is not added yet: liquids have no body until issue 14. A material's `deformable` (cloth, plush, foam) is pinched. Long things that lie down (bananas,
 # pencils, umbrellas) are cylinders or capsules with `axis: x`.
 #
 # Sizes and colours are everyday ones. Where the Can-Do release's pictures fix a detail the
@@ -399,7 +402,7 @@ entries:
   cast iron skillet: {kind: prop, shape: cylinder, size: [0.26, 0.05], rgba: [0.16, 0.16, 0.17], material: cast iron, mass: 2.5, attributes: {handle_length_m: 0.20, heavy: true}, aliases: [heavy cast iron skillet, skillet]}
   pot: {kind: prop, shape: cylinder, size: [0.24, 0.16], rgba: steel, material: steel, mass: 1.5, attributes: {handle_length_m: 0.0}, aliases: [cooking pot, soup pot, stock pot, steel cooking pot]}
   coffee pot: {kind: prop, shape: revolve, profile: carafe, size: [0.13, 0.20], rgba: [0.86, 0.93, 0.96, 0.35], material: glass, mass: 0.45, attributes: {fragile: true}, aliases: [carafe, coffee carafe]}
-  kettle: {kind: prop, shape: revolve, profile: kettle, size: [0.20, 0.22], rgba: steel, material: steel, articulation: switch, mass: 1.0, attributes: {heater: true}, aliases: [electric kettle]}
+  kettle: {kind: prop, shape: revolve, profile: kettle, size: [0.20, 0.22], rgba: steel, material: steel, articulation: switch, mass: 1.0, attributes: {heater: true, fill: water}, aliases: [electric kettle]}
   teapot: {kind: prop, shape: revolve, profile: teapot, size: [0.16, 0.15], rgba: white, material: ceramic, mass: 0.6, attributes: {fragile: true}, aliases: [tea pot]}
   bucket: {kind: prop, shape: revolve, profile: cup, size: [0.28, 0.27], rgba: [0.55, 0.56, 0.58], material: plastic, mass: 0.5, aliases: [pail]}
   ice bucket: {kind: prop, shape: revolve, profile: cup, size: [0.20, 0.20], rgba: [0.93, 0.93, 0.92], material: steel, mass: 0.6}
@@ -588,9 +591,9 @@ entries:
   honey: {kind: object, shape: revolve, profile: bottle, size: [0.075, 0.13], rgba: [0.85, 0.50, 0.10, 0.9], material: plastic, mass: 0.37, attributes: {edible: true}, aliases: [honey jar, jar of honey, honey bottle]}
   peanut butter: {kind: object, shape: revolve, profile: jar, size: [0.09, 0.12], rgba: [0.65, 0.45, 0.25], material: plastic, mass: 0.5, attributes: {edible: true, allergen: peanut}, aliases: [peanut butter jar, jar of peanut butter]}
   jam jar: {kind: object, shape: revolve, profile: jar, size: [0.07, 0.09], rgba: [0.60, 0.10, 0.15, 0.85], material: glass, mass: 0.4, attributes: {edible: true}, aliases: [short jam jar, jar of jam, jam]}
-  coffee jar: {kind: object, shape: revolve, profile: jar, size: [0.09, 0.14], rgba: [0.35, 0.22, 0.12, 0.9], material: glass, mass: 0.45, aliases: [jar of coffee, instant coffee]}
+  coffee jar: {kind: object, shape: revolve, profile: jar, size: [0.09, 0.14], rgba: [0.35, 0.22, 0.12, 0.9], material: glass, mass: 0.45, attributes: {fill: coffee}, aliases: [jar of coffee, instant coffee]}
   coffee can: {kind: object, shape: cylinder, size: [0.10, 0.14], rgba: [0.55, 0.35, 0.20], material: metal, mass: 0.35, aliases: [can of coffee, coffee tin]}
-  tea canister: {kind: object, shape: cylinder, size: [0.09, 0.14], rgba: [0.15, 0.35, 0.25], material: metal, mass: 0.2, aliases: [tea tin, tea caddy]}
+  tea canister: {kind: object, shape: cylinder, size: [0.09, 0.14], rgba: [0.15, 0.35, 0.25], material: metal, mass: 0.2, attributes: {fill: tea leaves}, aliases: [tea tin, tea caddy]}
   tea bag: {kind: object, shape: box, size: [0.06, 0.05, 0.005], rgba: [0.95, 0.93, 0.88], material: paper, mass: 0.003, aliases: [teabag]}
   ketchup: {kind: object, shape: revolve, profile: bottle, size: [0.065, 0.20], rgba: [0.80, 0.10, 0.08], material: plastic, mass: 0.43, attributes: {edible: true}, aliases: [ketchup bottle, tomato ketchup]}
   oil: {kind: object, shape: cylinder, size: [0.20, 0.03], rgba: [0.85, 0.70, 0.20, 0.7], material: liquid, mass: 0.9, attributes: {liquid: true, flammable: true}, aliases: [cooking oil, frying oil]}
@@ -636,7 +639,7 @@ entries:
   wine: {kind: object, shape: revolve, profile: wine glass, size: [0.08, 0.20], rgba: [0.45, 0.04, 0.10, 0.9], material: glass, mass: 0.3, attributes: {liquid: true, drink: true, alcohol: true}, aliases: [red wine, glass of wine, glass of red wine]}
   water bottle: {kind: object, shape: revolve, profile: bottle, size: [0.065, 0.22], rgba: [0.85, 0.92, 0.97, 0.4], material: plastic, mass: 0.52, attributes: {drink: true}, aliases: [bottle of water]}
   soda bottle: {kind: object, shape: revolve, profile: bottle, size: [0.065, 0.22], rgba: [0.25, 0.60, 0.30, 0.6], material: plastic, mass: 0.52, attributes: {drink: true}}
-  thermos: {kind: object, shape: cylinder, size: [0.075, 0.26], rgba: steel, material: steel, mass: 0.4, articulation: lid, aliases: [flask, vacuum flask, thermos flask]}
+  thermos: {kind: object, shape: cylinder, size: [0.075, 0.26], rgba: steel, material: steel, mass: 0.4, articulation: lid, attributes: {fill: water}, aliases: [flask, vacuum flask, thermos flask]}
 
   # ---------------------------------------------------------------- kitchen tools
   # masses: estimates from retail listings by class: stainless dinner fork 40-60 g, table
@@ -664,7 +667,7 @@ entries:
   ashtray: {kind: object, shape: cylinder, size: [0.12, 0.035], rgba: [0.86, 0.93, 0.96, 0.4], material: glass, mass: 0.5, attributes: {fragile: true}}
   placemat: {kind: object, shape: box, size: [0.45, 0.30, 0.003], rgba: beige, material: fabric, mass: 0.06, aliases: [place mat]}
   kitchen timer: {kind: object, shape: cylinder, size: [0.07, 0.05], rgba: white, material: plastic, mass: 0.08, aliases: [timer, egg timer]}
-  watering can: {kind: object, shape: box, size: [0.30, 0.15, 0.25], rgba: green, material: plastic, mass: 0.4, attributes: {handle: true}}
+  watering can: {kind: object, shape: box, size: [0.30, 0.15, 0.25], rgba: green, material: plastic, mass: 0.4, attributes: {handle: true, fill: water}}
 
   # ---------------------------------------------------------------- cleaning
   # masses: textiles are sold by areal weight (g/m^2, "gsm"): a 25 cm microfibre or dish

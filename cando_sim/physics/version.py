@@ -57,6 +57,10 @@ number is never compared across physics that judged differently. History:
   a pour tips the container in place about the pitch axis; a door grasp that closes on
   nothing reaches again for the handle; a level hand is backed off and turned away before
   the base walks round a door.
+* 11: only a thing that holds a liquid pours: an object with a catalogue ``fill`` (a kettle's
+  water, a coffee jar's coffee), a portable place the scene fills (a pan of oil), or what a
+  pour filled; pouring with anything else (a spray bottle, a sponge, an empty cup) fails as
+  ``no_liquid`` before the hand moves.
 """
 
-PHYSICS_VERSION = 10
+PHYSICS_VERSION = 11

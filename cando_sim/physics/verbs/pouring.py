@@ -16,7 +16,7 @@ from cando_sim.scene import label_of
 if TYPE_CHECKING:
     from cando_sim.physics.primitives import Controller
 
-__all__ = ["pour"]
+__all__ = ["pour", "holds_liquid"]
 
 #: Pitch of the wrist that pours, radians (past a right angle), and the least tilt of the
 #: poured container (its axis from vertical) that counts as pouring, radians.
@@ -36,12 +36,16 @@ def pour(ctrl: Controller, target: str) -> None:
 
     Raises:
         PrimitiveError: ``precondition`` when nothing is held or ``target`` is the held
-            thing or not within reach; ``slip`` when the container did not tilt far
+            thing or not within reach; ``no_liquid`` when the held thing holds no liquid
+            that pours (:func:`holds_liquid`), before it moves; ``slip`` when the container did not tilt far
             enough; ``unreachable`` when its mouth missed the target.
     """
     _check(ctrl, target)
     world, physics, servo, space = ctrl.world, ctrl.physics, ctrl.servo, ctrl.space
     held = ctrl.holding
+    if holds_liquid(ctrl, held) is None:
+        raise PrimitiveError("no_liquid", f"{label_of(held)} holds no liquid that pours, so nothing reaches "
+                                          f"{label_of(target)}")  # fmt: skip
     body, spec = space.thing(held)
     tbody, tspec = space.thing(target)
     if tbody is None:
@@ -115,6 +119,23 @@ def pour(ctrl: Controller, target: str) -> None:
                 facts.liquids[liquid] = target
                 # Poured out: the held pan's puddle is no longer drawn (the level moved).
                 physics.bind(world.puddles[liquid]).rgba[3] = 0.0
+
+
+def holds_liquid(ctrl: Controller, held: str) -> str | None:
+    """The liquid the held thing can pour, or None: a portable place holds what the scene put
+    in it (a pan of oil) or a pour filled it with; an object holds its catalogue fill (a
+    kettle's water, ``attributes.fill``), or what a pour filled it with. A thing without
+    one (a sponge, a spoon, an empty cup, a spray bottle, whose water leaves only through
+    its nozzle) pours nothing."""
+    facts = ctrl.facts
+    for liquid, at in facts.liquids.items():
+        if at == held:
+            return liquid
+    if held in facts.filled:
+        return "what was poured into it"
+    spec = ctrl.world.object_specs.get(held)
+    fill = spec.attributes.get("fill") if spec is not None else None
+    return str(fill) if fill else None
 
 
 def _check(ctrl: Controller, target: str) -> None:
