@@ -18,8 +18,9 @@
 # (cando_sim/physics/limits.py). attributes.fill names the liquid a thing holds that pours from it
 # (a kettle's water, a coffee jar's coffee): only a thing with one, or a portable place the scene
 # fills, pours (cando_sim/physics/verbs/pouring.py; a spray bottle's water leaves by its nozzle,
-# so it has none). Its mass is not added yet: liquids have no body until issue 14. A material's `deformable` (cloth, plush, foam) is pinched. Long things that lie down (bananas,
-# pencils, umbrellas) are cylinders or capsules with `axis: x`.
+# so it has none). Its mass is not added yet: liquids have no body until issue 14. A material's
+# `deformable` (cloth, plush, foam) is pinched. Long things that lie down (bananas, pencils,
+# umbrellas) are cylinders or capsules with `axis: x`.
 #
 # Sizes and colours are everyday ones. Where the Can-Do release's pictures fix a detail the
 # name leaves open (the numbered blocks' shapes, the cabbage being red cabbage, the bell

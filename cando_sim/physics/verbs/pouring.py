@@ -1,4 +1,8 @@
-"""``pour(t)``: tilt the held container over a target; the target is filled if the mouth was over it."""
+"""``pour(t)``: tilt the held container over a target; the target is filled if the mouth was over it.
+
+Only a thing that holds a liquid pours (:func:`holds_liquid`). Liquids are still bookkeeping
+here (:class:`~cando_sim.physics.facts.WorldFacts`), not particles (issue 14).
+"""
 
 from __future__ import annotations
 
@@ -36,9 +40,10 @@ def pour(ctrl: Controller, target: str) -> None:
 
     Raises:
         PrimitiveError: ``precondition`` when nothing is held or ``target`` is the held
-            thing or not within reach; ``no_liquid`` when the held thing holds no liquid
-            that pours (:func:`holds_liquid`), before it moves; ``slip`` when the container did not tilt far
-            enough; ``unreachable`` when its mouth missed the target.
+            thing or not within reach; ``no_liquid``, before the hand moves, when the
+            held thing holds no liquid that pours (:func:`holds_liquid`); ``slip`` when the
+            container did not tilt far enough; ``unreachable`` when its mouth missed the
+            target.
     """
     _check(ctrl, target)
     world, physics, servo, space = ctrl.world, ctrl.physics, ctrl.servo, ctrl.space
@@ -132,7 +137,7 @@ def holds_liquid(ctrl: Controller, held: str) -> str | None:
         if at == held:
             return liquid
     if held in facts.filled:
-        return "what was poured into it"
+        return "what was poured into it"  # a pour records that it filled, not with what
     spec = ctrl.world.object_specs.get(held)
     fill = spec.attributes.get("fill") if spec is not None else None
     return str(fill) if fill else None
