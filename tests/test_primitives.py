@@ -7,13 +7,17 @@ raise ``PrimitiveError("precondition", ...)`` naming the token, before anything 
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
+from cando_sim.physics import spills
 from cando_sim.physics.controls import DRAWER_OPEN_M, KNOB_ON_RAD
 from cando_sim.physics.judge import AT_REST_SPEED, AT_REST_SPIN, read_state
 from cando_sim.physics.primitives import WAIT_S, Controller, PrimitiveError
 from cando_sim.physics.regions import region_of
+from cando_sim.physics.verbs.wiping import WIPE_MIN_FRACTION
 from cando_sim.physics.world import build_world
 from cando_sim.scene import Category, Goal, Scene, State
 
@@ -159,7 +163,8 @@ def spill():
     out["before"] = read_state(ctrl.world, ctrl.physics, ctrl.facts).contents["counter"]
     ctrl.wipe("juice")
     state = read_state(ctrl.world, ctrl.physics, ctrl.facts)
-    out["after"] = (state, float(ctrl.physics.bind(ctrl.world.puddles["juice"]).rgba[3]))
+    pieces = ctrl.physics.model.geom_rgba[spills.geom_ids(ctrl.world, ctrl.physics, "juice"), 3]
+    out["after"] = (state, spills.spill_fractions(ctrl.world, ctrl.physics, ctrl.facts)["juice"], pieces.copy())
     refused["wipe it again"] = _refused(ctrl, "wipe", "juice")
     return out
 
@@ -353,11 +358,15 @@ def test_open_pulls_the_drawer_out_past_its_threshold(cabinet):
     assert ("open", "cabinet") in flags
 
 
-def test_wipe_clears_the_spill_and_keeps_the_tool(spill):
-    state, alpha = spill["after"]
+def test_wipe_takes_up_the_spill_by_the_tools_contact_footprint_and_keeps_the_tool(spill):
+    state, fractions, alphas = spill["after"]
     assert "juice" in spill["before"]
     assert "juice" not in state.contents["counter"] and spill["ctrl"].facts.liquids["juice"] is None
-    assert alpha == 0.0  # no longer drawn
+    # The sponge took up at least WIPE_MIN_FRACTION of the pieces; the rest lie on the counter.
+    assert fractions["sponge"] >= WIPE_MIN_FRACTION
+    assert math.isclose(sum(fractions.values()), 1.0, abs_tol=1e-3) and set(fractions) <= {"sponge", "counter"}
+    # A taken piece is no longer drawn; one left on the counter still is.
+    assert round(fractions["sponge"] * len(alphas)) == int((alphas == 0.0).sum())
     assert state.held == "sponge"
 
 

@@ -14,6 +14,7 @@ import pytest
 
 from cando_sim.physics.controls import KNOB_ON_RAD, control_value
 from cando_sim.physics.runner import PHYSICAL_VERBS, run_plan
+from cando_sim.physics.verbs.wiping import WIPE_MIN_FRACTION
 from cando_sim.physics.world import build_world
 from cando_sim.plan import VERBS
 from cando_sim.scene import Category, Goal, Scene, State
@@ -155,7 +156,15 @@ def test_wipe_sweeps_the_spill_away(builtin):
     assert result.physical.success, (result.physical.failure, result.physical.detail)
     wiped = [s for s in scene.spills if scene.goal.location_of(s) is None]
     assert wiped and all(s not in objs for objs in result.physical.final_contents.values() for s in wiped)
-    assert all(s in build_world(scene, seed=0).puddles for s in wiped)  # drawn, and a level of its place
+    assert all(s in build_world(scene, seed=0).spills for s in wiped)  # a patch of pieces on its place
+    # The final state and the wipe's step say how much of each spill the tool took up.
+    (wipe,) = [s for s in result.physical.steps if s.action.startswith("wipe(")]
+    for s in wiped:
+        assert result.physical.liquids[s].get("sponge", 0.0) >= WIPE_MIN_FRACTION
+        assert wipe.liquids[s] == result.physical.liquids[s]
+    out = result.to_dict()
+    assert out["physical"]["liquids"] == result.physical.liquids and "liquids" in out["steps"][wipe.index]
+    assert "liquids" not in out["steps"][0]  # only a pour or a wipe records them
 
 
 def test_pour_tilts_the_held_container_and_fills_the_target(builtin):

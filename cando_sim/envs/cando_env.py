@@ -1,7 +1,7 @@
-"""``CanDo-v11`` (``cando_sim.envs.ENV_ID``): the benchmark as a Gymnasium env, one primitive in physics a step.
+"""``CanDo-v12`` (``cando_sim.envs.ENV_ID``): the benchmark as a Gymnasium env, one primitive in physics a step.
 
 Make it with ``gymnasium.make(ENV_ID, ...)`` after ``import cando_sim``, or with
-``gymnasium.make("cando_sim:CanDo-v11", ...)`` without the import. The options are the
+``gymnasium.make("cando_sim:CanDo-v12", ...)`` without the import. The options are the
 keyword arguments of :class:`CanDoEnv`.
 
 Spaces:
@@ -547,6 +547,6 @@ def _sync(physics, renderer: SceneRenderer) -> None:
     if src_m.nmocap:
         np.copyto(dst_d.mocap_pos, src_d.mocap_pos)
         np.copyto(dst_d.mocap_quat, src_d.mocap_quat)
-    np.copyto(dst_m.geom_rgba, src_m.geom_rgba)  # a wiped spill's puddle is hidden
+    np.copyto(dst_m.geom_rgba, src_m.geom_rgba)  # a wiped spill's pieces are hidden
     dst_d.time = src_d.time
     mujoco.mj_forward(dst_m, dst_d)

@@ -10,10 +10,8 @@ from __future__ import annotations
 # -- objects ------------------------------------------------------------------------
 #: Objects start this far above their support and settle onto it, metres.
 DROP_HEIGHT = 0.003
-#: Radius of a drawn puddle (a spill, or a level in a prop), metres.
+#: Radius of a spill's patch (a spill on a surface, or a level in a prop), metres.
 PUDDLE_RADIUS = 0.07
-#: Half thickness of a drawn puddle, metres: a spill's puddle rests on its object's bottom.
-PUDDLE_HALF = 0.002
 
 # -- the room -----------------------------------------------------------------------
 #: Half thickness of the room's walls, metres (they are drawn, not collided with).
@@ -152,8 +150,6 @@ PROP_MIN_RIM = 0.01
 WALLED_RIM = 0.03
 #: A prop's region reaches at least this high above its base, metres.
 PROP_MIN_HEADROOM = 0.3
-#: A level in a prop is drawn centred this high above its body origin, just over the base, metres.
-PROP_LEVEL_Z = 0.012
 
 # -- magnetic strips ----------------------------------------------------------------
 #: The bar's half extents (x, -, z) and the depth of the strip's wall panel, metres.

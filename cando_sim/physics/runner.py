@@ -25,6 +25,7 @@ from cando_sim.physics.controls import control_value
 from cando_sim.physics.judge import SETTLE_MAX_S, SETTLE_QUIET_S, PhysicalState, read_state
 from cando_sim.physics.primitives import WAIT_S, Controller, PrimitiveError
 from cando_sim.physics.profiles import DEFAULT_ROBOT, ROBOT_LIMIT_FAILURES
+from cando_sim.physics.spills import spill_fractions
 from cando_sim.physics.version import PHYSICS_VERSION
 from cando_sim.physics.world import World, build_world
 from cando_sim.plan import Action, Plan, parse_plan
@@ -55,6 +56,8 @@ class StepRecord:
         sim_time_s: simulated time at the end of the step.
         physical_ok: the step succeeded physically.
         symbolic_ok: the step was symbolically applicable.
+        liquids: after a pour or a wipe, every spill's fractions per holder
+            (:func:`cando_sim.physics.spills.spill_fractions`), else None.
     """
 
     index: int
@@ -65,6 +68,7 @@ class StepRecord:
     sim_time_s: float = 0.0
     physical_ok: bool = True
     symbolic_ok: bool = True
+    liquids: dict | None = None
 
 
 @dataclasses.dataclass(frozen=True)
@@ -79,6 +83,8 @@ class PhysicalVerdict:
         failed_step: the step that failed physically, or None.
         divergence_step: the first step where the two judges disagree, or None.
         final: object id -> {"location", "reason"} as the judge read the final state.
+        liquids: spill -> {holder: fraction of its pieces} in the final state: the tools
+            that took pieces up, and where the rest lie.
     """
 
     success: bool
@@ -94,6 +100,7 @@ class PhysicalVerdict:
     final: dict[str, dict] = dataclasses.field(default_factory=dict)
     physics_version: int = PHYSICS_VERSION
     robot: str = DEFAULT_ROBOT
+    liquids: dict[str, dict[str, float]] = dataclasses.field(default_factory=dict)
 
     @property
     def robot_limited(self) -> bool:
@@ -125,11 +132,14 @@ class RunResult:
                 "failed_step": p.failed_step,
                 "robot_limited": p.robot_limited,
                 "final": p.final,
+                "liquids": p.liquids,
             },
             "divergence_step": p.divergence_step,
             "sim_time_s": round(p.sim_time_s, 3),
             "wall_time_s": round(p.wall_time_s, 3),
-            "steps": [dataclasses.asdict(s) for s in p.steps],
+            "steps": [
+                {k: v for k, v in dataclasses.asdict(s).items() if k != "liquids" or v is not None} for s in p.steps
+            ],
         }
 
 
@@ -263,8 +273,11 @@ class Episode:
         if not agrees and self.divergence is None:
             self.divergence = i
         shown = failure or disagreement
+        liquids = None
+        if action.verb in ("pour", "wipe"):
+            liquids = spill_fractions(self.world, self.physics, self.ctrl.facts)
         record = StepRecord(i, str(action), agrees, *(shown or (None, "")), sim_time_s=self.ctrl.sim_time,
-                            physical_ok=physical_ok, symbolic_ok=symbolic_ok)  # fmt: skip
+                            physical_ok=physical_ok, symbolic_ok=symbolic_ok, liquids=liquids)  # fmt: skip
         self.steps.append(record)
         return record
 
@@ -341,6 +354,7 @@ class Episode:
                 final_qpos=tuple(float(q) for q in self.physics.data.qpos),
                 failed_step=self.failed_step,
                 robot=self.world.robot.profile.name,
+                liquids=spill_fractions(self.world, self.physics, self.ctrl.facts),
                 final={
                     o: {"location": final.location_of(o), "reason": final.reasons.get(o, "")}
                     for o in (*self.world.objects, *sorted(self.scene.portable))

@@ -61,6 +61,10 @@ number is never compared across physics that judged differently. History:
   water, a coffee jar's coffee), a portable place the scene fills (a pan of oil), or what a
   pour filled; pouring with anything else (a spray bottle, a sponge, an empty cup) fails as
   ``no_liquid`` before the hand moves.
+* 12: a spill is a patch of thin pieces, and a wipe takes up those under the held tool's
+  contact footprint, read from its contacts with the surface while it sweeps; the spill is
+  wiped when the tool took up ``WIPE_MIN_FRACTION`` of it, and a tool that never touched the
+  surface wipes nothing; the strokes stay on the surface; results carry ``physical.liquids``.
 """
 
-PHYSICS_VERSION = 11
+PHYSICS_VERSION = 12

@@ -66,7 +66,6 @@ from cando_sim.physics.dimensions import (
     PATCH_THICKNESS,
     PATCH_WIDTH_RANGE,
     PROP_BASE_THICKNESS,
-    PROP_LEVEL_Z,
     PROP_MAX_RIM,
     PROP_MAX_WIDTH,
     PROP_MIN_HEADROOM,
@@ -74,7 +73,6 @@ from cando_sim.physics.dimensions import (
     PROP_REGION_SHRINK,
     PROP_ROOM,
     PROP_WALL,
-    PUDDLE_HALF,
     PUDDLE_RADIUS,
     SHELF_BOARD_HALF,
     SHELF_BOTTOM,
@@ -132,6 +130,8 @@ from cando_sim.physics.lids import add_lid
 from cando_sim.physics.mj import mjcf
 from cando_sim.physics.profiles import RobotProfile, load_profile
 from cando_sim.physics.robot import Robot
+from cando_sim.physics.spills import SPILL_CELL_M, Spill, add_spill
+from cando_sim.physics.spills import reset as reset_spills
 from cando_sim.scene import Scene, label_of
 
 __all__ = ["World", "Place", "build_world", "TIMESTEP_S"]
@@ -235,7 +235,7 @@ class World:
     fallbacks: tuple[str, ...]
     liquids: dict[str, str] = dataclasses.field(default_factory=dict)  # liquid id -> location holding it
     layout: tuple = ()  # (place name, Placement, Footprint) for everything on the ring
-    puddles: dict[str, object] = dataclasses.field(default_factory=dict)  # liquid id -> its drawn geom
+    spills: dict[str, Spill] = dataclasses.field(default_factory=dict)  # liquid id -> its patch of pieces
     controls: dict[tuple[str, str], Control] = dataclasses.field(default_factory=dict)  # (flag, entity) -> control
 
     def control(self, flag: str, entity: str) -> Control | None:
@@ -267,7 +267,29 @@ class World:
         self.robot.set_pose(physics, self.robot.home_pose())
         for (flag, entity), control in self.controls.items():
             set_control(physics, control, (flag, entity) in self.scene.initial.flags)
+        reset_spills(self, physics)
         physics.forward()
+
+
+def _on_face(place: Place, origin, yaw: float):
+    """For a spill's pieces on a body at ``origin`` turned by ``yaw``: whether a piece centred at
+    (x, y) in the body's frame lies on the place's top face, half a piece inside its edge. A
+    prop's patch is laid within its floor already (None)."""
+    if place.body is not None:
+        return None
+    face = place.face or place.region
+    inset = SPILL_CELL_M / 2
+    c, s = math.cos(yaw), math.sin(yaw)
+
+    def on(x: float, y: float) -> bool:
+        dx, dy = origin[0] + c * x - s * y - face.center[0], origin[1] + s * x + c * y - face.center[1]
+        cf, sf = math.cos(face.yaw), math.sin(face.yaw)
+        lx, ly = cf * dx + sf * dy, -sf * dx + cf * dy  # in the face's frame
+        if place.round:
+            return math.hypot(lx, ly) <= face.half[0] - inset
+        return abs(lx) <= face.half[0] - inset and abs(ly) <= face.half[1] - inset
+
+    return on
 
 
 def _rgba(spec) -> tuple[float, float, float, float]:
@@ -418,7 +440,7 @@ class _WorldBuilder:
             fallbacks=tuple(dict.fromkeys(self.fallbacks)),
             liquids=self.liquids,
             layout=self.layout,
-            puddles=self.puddles,
+            spills=self.spills,
             controls=self.controls,
         )
 
@@ -691,7 +713,7 @@ class _WorldBuilder:
         self.bodies: dict[str, object] = {}
         self.fixed_objects: dict[str, tuple] = {}  # object id -> (body, its yaw, the yaw its place faces)
         self.liquids: dict[str, str] = {}
-        self.puddles: dict[str, object] = {}
+        self.spills: dict[str, Spill] = {}
         # Holders first: a nested place is built while its holder's row is laid, then filled.
         for loc in sorted(self.contents, key=self._nesting_depth):
             objs = self.contents[loc]
@@ -744,13 +766,16 @@ class _WorldBuilder:
         name = f"obj_{len(self.bodies)}"
         body = self.root.worldbody.add("body", name=name, pos=pos, euler=(0, 0, yaw))
         if _is_level(self.scene, o, loc):
-            # Liquids are a level attribute of their location (see World.liquids), drawn as a
-            # puddle that never collides; props carry theirs with them.
-            holder = place.body if place.body is not None else body
-            offset = (0, 0, PROP_LEVEL_Z) if place.body is not None else (0, 0, -self.obj_half[o][2] + PUDDLE_HALF)
-            self.puddles[o] = holder.add("geom", name=f"{name}_geom", type="cylinder", size=(PUDDLE_RADIUS,
-                                         PUDDLE_HALF), pos=offset, rgba=_rgba(spec), contype=0, conaffinity=0,
-                                         group=2)  # fmt: skip
+            # Liquids are a level attribute of their location (see World.liquids): a patch of thin
+            # pieces that never collide, on the surface (a fixed one under the spill's own static
+            # body, or a prop's base, which carries them with it). A wipe takes them up (see
+            # :mod:`.spills`).
+            if place.body is not None:
+                holder, surface, radius = place.body, PROP_BASE_THICKNESS, min(PUDDLE_RADIUS, *place.face.half[:2])
+            else:
+                holder, surface, radius = body, -self.obj_half[o][2] - DROP_HEIGHT, PUDDLE_RADIUS
+            self.spills[o] = add_spill(holder, o, _rgba(spec), loc, surface, radius,
+                                       on_surface=_on_face(place, pos, float(body.euler[2])))  # fmt: skip
             self.liquids[o] = loc
         elif spec.kind in ("appliance", "container", "surface") or spec.mass_kg() > FIXED_ABOVE_KG:
             # Appliances named as objects (kitchen[oven]) stand fixed in the room.

@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from cando_sim.physics import spills
 from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.robot import LEVEL_PITCH, lift_for
 from cando_sim.physics.workspace import WRIST_LIMIT
@@ -122,8 +123,8 @@ def pour(ctrl: Controller, target: str) -> None:
         for liquid, at in facts.liquids.items():
             if at == held:
                 facts.liquids[liquid] = target
-                # Poured out: the held pan's puddle is no longer drawn (the level moved).
-                physics.bind(world.puddles[liquid]).rgba[3] = 0.0
+                # Poured out: the held pan's patch is no longer drawn (the level moved).
+                spills.hide(world, physics, liquid)
 
 
 def holds_liquid(ctrl: Controller, held: str) -> str | None:
