@@ -3,11 +3,12 @@
 A spill is a patch of thin pieces on its surface (:mod:`cando_sim.physics.spills`). The
 wipe sweeps the tool back and forth along the arm in :data:`WIPE_LANES` lanes side by
 side, pressed :data:`WIPE_PRESS` into the surface, and after every control chunk (20 ms)
-it reads the tool's *contacts* with the surface (those within :data:`WIPE_FOOTPRINT_Z` of
-the spill's height): their points, in the tool's frame, span its contact footprint now (a
-flat sponge touches at its face's corners, a tilted one along an edge), and every piece
-under that footprint is taken up by the tool and no longer drawn. The spill is wiped when
-the tool has taken up at least :data:`WIPE_MIN_FRACTION` of it.
+it reads the tool's *contacts* with the surface under the spill (its place's support
+geoms, within :data:`WIPE_FOOTPRINT_Z` of the spill's height): their points, in the tool's
+frame, span its contact footprint now (a flat sponge touches at its face's corners, a
+tilted one along an edge), and every piece that footprint overlaps is taken up by the tool
+and no longer drawn. Each stroke is shortened to keep the tool on the surface. The spill
+is wiped when the tool has taken up at least :data:`WIPE_MIN_FRACTION` of it.
 
 Why the footprint rather than spheres pushed about: a spill is a film, not a pile. As
 spheres it would add resting contacts to every step of the episode, for a patch that only
@@ -29,7 +30,7 @@ from cando_sim.physics import spills
 from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.judge import face_of, read_state
 from cando_sim.physics.regions import region_of
-from cando_sim.physics.robot import ARM_RANGE, ROBOT_CONTYPE, lift_for
+from cando_sim.physics.robot import ARM_RANGE, lift_for
 from cando_sim.scene import label_of
 
 if TYPE_CHECKING:
@@ -93,23 +94,28 @@ def wipe(ctrl: Controller, spill: str, *, aim_offset: float = 0.0, extra_height:
     toward = np.array([math.cos(heading), math.sin(heading)])
     across = np.array([-toward[1], toward[0]])
     reach = _half_along(ctrl, body, spec, toward)
-    aim = centre[:2] + aim_offset * across
-    if aim_offset:
-        heading, arm = space.aim(aim)
-        servo.move(yaw=heading)
-    first, _ = _stroke(face, aim, toward, reach, surface)
-    servo.move(arm=float(np.clip(arm + first, *ARM_RANGE)))
+    # WIPE_LANES lanes side by side across the arm, centred on the spill (the middle one first).
+    offsets = sorted(
+        ((k - (WIPE_LANES - 1) / 2) * WIPE_LANE_STEP for k in range(WIPE_LANES)), key=lambda o: (abs(o), -o)
+    )
+    lanes = []
+    for k, offset in enumerate(offsets):
+        mid = centre[:2] + (aim_offset + offset) * across
+        stroke = _stroke(face, mid, toward, reach, surface)
+        if stroke is not None:
+            lanes.append((mid, *stroke))
+        elif k == 0:  # even the middle lane would hang the tool off the edge: pressed there only
+            lanes.append((mid, 0.0, 0.0))
+    mid, back, _ = lanes[0]
+    heading, arm = space.aim(mid)
+    servo.move(yaw=heading)
+    servo.move(arm=float(np.clip(arm + back, *ARM_RANGE)))
     servo.descend(lift_at)
     footprint = _Footprint(ctrl, tool, spill, surface)
     with footprint:
-        lanes = [0.0] + [s * WIPE_LANE_STEP * (i + 1) for i in range(WIPE_LANES // 2) for s in (1, -1)]
-        for lane in lanes:
-            mid = aim + lane * across
-            back, ahead = _stroke(face, mid, toward, reach, surface)
-            if lane and back == ahead == 0.0:
-                continue  # the lane's middle is off the surface: no stroke there
-            h, a = space.aim(mid) if lane else (heading, arm)
-            if lane:
+        for k, (mid, back, ahead) in enumerate(lanes):
+            h, a = space.aim(mid)
+            if k:
                 # Lifted off for the lane change, as a person lifts a cloth to start a new
                 # stroke: turned while pressed, the surface drags a light sponge out of the jaws.
                 servo.move(lift=lift_at + WIPE_LANE_LIFT, blocked_ok=("lift",))
@@ -153,17 +159,17 @@ def _half_along(ctrl: Controller, body, spec, way: np.ndarray) -> float:
     return float(np.abs(np.array([*way, 0.0]) @ rot) @ half)
 
 
-def _stroke(face, mid, toward, reach: float, surface: float) -> tuple[float, float]:
-    """The stroke through ``mid`` along ``toward`` that keeps the tool on ``face``: (back, ahead),
-    offsets along ``toward`` within WIPE_SWEEP either way, metres; (0, 0) when even the
-    middle leaves the tool ``reach`` past the face's edge."""
+def _stroke(face, mid, toward, reach: float, surface: float) -> tuple[float, float] | None:
+    """The stroke through ``mid`` along ``toward`` that keeps the tool (reaching ``reach`` from its
+    centre) on ``face``: (back, ahead), offsets along ``toward`` within WIPE_SWEEP either way,
+    metres; None when the tool at ``mid`` itself would reach past the face's edge."""
 
     def on(s: float) -> bool:
         x, y = np.asarray(mid) + s * np.asarray(toward)
         return face.outside_by(np.array([x, y, surface])) <= -reach
 
     if not on(0.0):
-        return 0.0, 0.0
+        return None
     ends = []
     for sign in (-1.0, 1.0):
         s = 0.0
@@ -180,13 +186,16 @@ def _centre(ctrl: Controller, spill: str) -> np.ndarray:
 
 class _Footprint:
     """While installed as the servo's observer: after each chunk, the tool's contacts with the
-    surface (not the robot's parts, and within WIPE_FOOTPRINT_Z of ``surface``) span its
-    footprint, and the spill's pieces under it are taken up."""
+    surface under the spill (its place's support geoms, within WIPE_FOOTPRINT_Z of
+    ``surface``) span its footprint, and the spill's pieces under it are taken up."""
 
     def __init__(self, ctrl: Controller, tool: str, spill: str, surface: float):
         self.ctrl, self.tool, self.spill, self.surface = ctrl, tool, spill, surface
         self.world, self.physics = ctrl.world, ctrl.physics
         self.body = int(ctrl.physics.bind(ctrl.world.objects[tool]).element_id)
+        # The surface the spill lies on: its place's support geoms (a table's top, a pan's base).
+        place = ctrl.world.places[ctrl.facts.liquids[spill]]
+        self.support = {int(ctrl.physics.bind(g).element_id) for g in place.support_geoms}
         self.pieces = spills.geom_ids(ctrl.world, ctrl.physics, spill)
         self.touched = False
         self.previous = None
@@ -209,8 +218,9 @@ class _Footprint:
         for c in d.contact[: d.ncon]:
             g1, g2 = int(c.geom1), int(c.geom2)
             for a, b in ((g1, g2), (g2, g1)):
-                # A touch (not a contact within a margin) of the tool with the surface, not the robot.
-                if int(m.geom_bodyid[a]) == self.body and int(m.geom_contype[b]) != ROBOT_CONTYPE \
+                # A touch (not a contact within a margin) of the tool with the surface under the
+                # spill: not a neighbour it brushes (a carton's side), not the robot.
+                if int(m.geom_bodyid[a]) == self.body and b in self.support \
                         and c.dist <= 0 and abs(float(c.pos[2]) - self.surface) <= WIPE_FOOTPRINT_Z:  # fmt: skip
                     points.append(np.array(c.pos))
         if points:
