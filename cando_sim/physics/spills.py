@@ -14,8 +14,9 @@ every spill, which fraction of its pieces each tool took up and which lies where
 started. A pour is still bookkeeping (:mod:`.verbs.pouring`): a portable place poured out
 hides its liquid's pieces, and the pieces count where the pour put the liquid.
 
-The pieces' state lives with each physics instance (a weak map, as MuJoCo's own data
-does): :func:`reset` draws every piece again and forgets what was taken.
+What was taken up lives with each physics instance (a weak map keyed by it, so one world
+can run several episodes side by side): :func:`reset` draws every piece again and forgets
+what was taken.
 """
 
 from __future__ import annotations
@@ -28,7 +29,7 @@ import numpy as np
 
 from cando_sim.physics.dimensions import PUDDLE_RADIUS
 
-__all__ = ["Spill", "add_spill", "reset", "taken", "take", "hide", "spill_fractions", "SPILL_CELL_M"]
+__all__ = ["Spill", "add_spill", "geom_ids", "reset", "taken", "take", "hide", "spill_fractions", "SPILL_CELL_M"]
 
 #: A spill's pieces are squares this wide, metres (a sponge's 7 cm face covers a dozen).
 SPILL_CELL_M = 0.02
