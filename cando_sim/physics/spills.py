@@ -45,17 +45,13 @@ class Spill:
         name: the scene's object id of the liquid.
         start: the place holding it at the start.
         rgba: its colour (its catalogue spec's).
-        body: the MJCF body the pieces are on (the spill's own static body, or a prop's).
-        geoms: the pieces' MJCF geoms.
-        centres: the pieces' centres in the body's frame.
+        geoms: the pieces' MJCF geoms (on the spill's own static body, or a prop's).
     """
 
     name: str
     start: str
     rgba: tuple
-    body: object
     geoms: list = dataclasses.field(default_factory=list)
-    centres: list = dataclasses.field(default_factory=list)
 
     @property
     def count(self) -> int:
@@ -70,7 +66,7 @@ def add_spill(
     holds a smaller patch). ``on_surface(x, y)``, given a piece's centre in the body's frame,
     says whether the surface is under it: a spill laid near a table's edge stops at the edge
     (a piece in the air could never be wiped). At least one piece, however small the floor."""
-    spill = Spill(name, start, tuple(float(c) for c in rgba), body)
+    spill = Spill(name, start, tuple(float(c) for c in rgba))
     half = SPILL_CELL_M / 2
     ticks = np.arange(-radius + half, radius, SPILL_CELL_M)
     ticks = ticks - ticks.mean() if len(ticks) else np.array([0.0])
@@ -84,7 +80,6 @@ def add_spill(
                             size=(half * 0.98, half * 0.98, SPILL_THICKNESS / 2), pos=centre, rgba=spill.rgba,
                             contype=0, conaffinity=0, group=2, mass=0.0)  # fmt: skip
             spill.geoms.append(geom)
-            spill.centres.append(centre)
     if not spill.geoms:
         raise ValueError(f"spill {name!r}: no piece of its patch lies on {start}")
     return spill

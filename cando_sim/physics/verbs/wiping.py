@@ -195,7 +195,7 @@ class _Footprint:
         self.body = int(ctrl.physics.bind(ctrl.world.objects[tool]).element_id)
         # The surface the spill lies on: its place's support geoms (a table's top, a pan's base).
         place = ctrl.world.places[ctrl.facts.liquids[spill]]
-        self.support = {int(ctrl.physics.bind(g).element_id) for g in place.support_geoms}
+        self.support = np.array([int(ctrl.physics.bind(g).element_id) for g in place.support_geoms], dtype=int)
         self.pieces = spills.geom_ids(ctrl.world, ctrl.physics, spill)
         self.touched = False
         self.previous = None
@@ -213,17 +213,14 @@ class _Footprint:
         return len(spills.taken(self.world, self.physics, self.spill)) / len(self.pieces)
 
     def __call__(self, physics, sim_time: float) -> None:
-        m, d = physics.model, physics.data
-        points = []
-        for c in d.contact[: d.ncon]:
-            g1, g2 = int(c.geom1), int(c.geom2)
-            for a, b in ((g1, g2), (g2, g1)):
-                # A touch (not a contact within a margin) of the tool with the surface under the
-                # spill: not a neighbour it brushes (a carton's side), not the robot.
-                if int(m.geom_bodyid[a]) == self.body and b in self.support \
-                        and c.dist <= 0 and abs(float(c.pos[2]) - self.surface) <= WIPE_FOOTPRINT_Z:  # fmt: skip
-                    points.append(np.array(c.pos))
-        if points:
+        c, body_of = physics.data.contact, physics.model.geom_bodyid
+        # A touch (not a contact within a margin) of the tool with the surface under the spill:
+        # not a neighbour it brushes (a carton's side), not the robot.
+        tool_surface = ((body_of[c.geom1] == self.body) & np.isin(c.geom2, self.support)) | (
+            (body_of[c.geom2] == self.body) & np.isin(c.geom1, self.support)
+        )
+        points = c.pos[tool_surface & (c.dist <= 0) & (np.abs(c.pos[:, 2] - self.surface) <= WIPE_FOOTPRINT_Z)]
+        if len(points):
             self.touched = True
             self._take(physics, np.array(points))
         if self.previous is not None:
