@@ -1,4 +1,4 @@
-"""Env benchmarks: reset time in milliseconds and env steps per second of ``CanDo-v12`` (``cando_sim.envs.ENV_ID``).
+"""Env benchmarks: reset time in milliseconds and env steps per second of ``CanDo-v13`` (``cando_sim.envs.ENV_ID``).
 
 Prints, per scene (a few built-in scenes by default), for the env as ``gymnasium.make``
 builds it (fast rendering, ``--size`` images, the overview only):

@@ -17,6 +17,9 @@ Prints, for the same model in the same run:
     after the objects settle: it has far fewer contacts than a model being manipulated, so
     it steps faster than any run of a plan can, primitives or not;
   * simulated seconds per wall second, for both;
+  * the same comparison for a scene whose liquid is particles (``--liquid-scene``, default
+    ``builtin/frying_oil_disposal``: a pan's oil poured into a tin), and the simulated seconds
+    per wall second of its primitives beside the liquid-free scene's;
   * the wall time of the longest engine plan over the release scenes (the most actions),
     the world build included;
   * the wall time of a physical sweep of every release scene's engine plan with worker
@@ -34,7 +37,7 @@ and 58 release samples). ``--baseline REF`` first runs the benchmark of a git re
 own ``benchmarks/physics.py``, from a temporary worktree, with the same common options) and
 then this one, and prints the two side by side: before and after a change, in one run.
 
-Usage: python benchmarks/physics.py [--quick] [--data DIR] [--scene ID] [--steps N]
+Usage: python benchmarks/physics.py [--quick] [--data DIR] [--scene ID] [--liquid-scene ID] [--steps N]
        [--workers 2] [--seeds 0,1,2] [--scenes cando] [--plans engine] [--json PATH]
        [--skip-sweep] [--baseline REF]
 """
@@ -47,6 +50,7 @@ import json
 import multiprocessing
 import os
 import resource
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -59,6 +63,7 @@ import numpy as np
 from tqdm import tqdm
 
 from cando_sim.catalog import load_scenes
+from cando_sim.physics import liquids
 from cando_sim.physics.catalog import CatalogWarning
 from cando_sim.physics.profiles import DEFAULT_ROBOT, ROBOT_LIMIT_FAILURES
 from cando_sim.physics.runner import START_SETTLE_S, run_plan
@@ -106,8 +111,10 @@ def primitive_speed(scene, plan) -> dict:
     """Steps/s while ``plan`` runs as primitives, and of a bare replay of the same controls.
 
     The replay starts from the same initial state and applies each recorded control for
-    the recorded number of steps with ``mj_step`` alone: the same trajectory and contacts
-    without the primitives' Python. Both are timed from the first to the last observer
+    the recorded number of steps with ``mj_step`` alone, and where the world has liquids their
+    flow after each chunk (:func:`cando_sim.physics.liquids.flow`, as the servo runs it: the
+    liquid's own physics, not the primitives'): the same trajectory and contacts without the
+    primitives' Python. Both are timed from the first to the last observer
     call (see the module docstring).
     """
     world = build_world(scene)
@@ -127,16 +134,22 @@ def primitive_speed(scene, plan) -> dict:
         prev = t
     data.ctrl[:] = chunks[0][1]
     mujoco.mj_step(model, data, chunks[0][0])  # to the first call's state, untimed
+    if world.liquid_particles:
+        liquids.flow(world, physics, chunks[0][0] * dt)
     replay_start, replay_cpu = time.perf_counter(), time.process_time()
+    poured = bool(world.liquid_particles)
     for n, ctrl in chunks[1:]:
         data.ctrl[:] = ctrl
         mujoco.mj_step(model, data, n)
+        if poured:  # the liquids' own physics, as the servo runs it after every chunk
+            liquids.flow(world, physics, n * dt)
     replay_wall = time.perf_counter() - replay_start
     replay_cpu = time.process_time() - replay_cpu
     same = tuple(float(q) for q in data.qpos) == result.physical.final_qpos  # is it the run's trajectory?
     (w0, t0, _), (w1, t1, _) = rec.calls[0], rec.calls[-1]
     return {
         "result": result,
+        "world": world,
         "dt": dt,
         "steps": round((t1 - t0) / dt),
         "wall_s": w1 - w0,
@@ -256,37 +269,8 @@ def _seeds(text: str) -> list[int | None]:
     return [None if t.strip().lower() == "none" else int(t) for t in text.split(",") if t.strip()]
 
 
-def main() -> None:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--data", help="Can-Do release folder (default: $CANDO_DATA)")
-    ap.add_argument("--quick", action="store_true", help=f"sweep every {QUICK_STRIDE}th release scene (20 of 400)")
-    ap.add_argument("--scene", default="builtin/sort_blocks_by_color", help="scene for the stepping-speed comparison")
-    ap.add_argument("--steps", type=int, help="bare mj_step calls (default 20000; 5000 with --quick)")
-    ap.add_argument("--workers", type=int, default=2, help="worker processes of the sweep")
-    ap.add_argument("--seeds", default="0", help="start-pose seeds of the sweep, comma-separated ('none': no noise)")
-    ap.add_argument("--json", metavar="PATH", help="write every per-scene result here")
-    ap.add_argument("--skip-sweep", action="store_true", help="stepping speed only: no longest plan, no sweep")
-    ap.add_argument("--scenes", choices=("cando", "builtin", "all"), default="cando", help="what the sweep runs")
-    ap.add_argument("--plans", choices=("engine", "reference", "both"), default="engine",
-                    help="the plans the sweep runs: A* engine plans, human reference plans, or both")  # fmt: skip
-    ap.add_argument("--baseline", metavar="REF", help="first run this benchmark at git revision REF, then compare")
-    ap.add_argument("--sweep-only", action="store_true", help="the sweep alone: no stepping speed, no longest plan")
-    ap.add_argument("--robot", help="robot profile of the sweep: stretch3 (the default), ideal, or a profile file")
-    args = ap.parse_args()
-    if args.baseline:
-        baseline = run_baseline(args)
-    warnings.simplefilter("ignore", CatalogWarning)
-    seeds = _seeds(args.seeds)
-    steps = args.steps or (5000 if args.quick else 20000)
-
-    sset = load_scenes("all", data=args.data)
-    scene = sset.get(args.scene)
-    print(f"mujoco {mujoco.__version__}  cpus={len(os.sched_getaffinity(0))}")
-
-    if args.sweep_only:
-        run_sweep(args, sset, seeds)
-        return
-    # Stepping speed, one model.
+def stepping(scene, steps: int) -> dict:
+    """Prints the stepping-speed comparison of one scene's plan (A*, else its reference plan); returns its figures."""
     engine = solve(scene)
     plan = engine.plan if engine.solved else scene.reference_plan
     if plan is None:
@@ -316,6 +300,51 @@ def main() -> None:
           f"  primitives / idle {p_rate / bare:6.1%} (fewer contacts: context, not the target)")  # fmt: skip
     print(f"  whole run_plan call            {w_rate:9.0f} steps/s  {w_rate * dt:6.1f} sim s / wall s  "
           f"({prim['whole_steps']} steps)  ratio {w_rate / r_rate:6.1%}")  # fmt: skip
+
+    liquids = getattr(prim["world"], "liquid_particles", {})  # none before liquids were particles
+    particles = sum(x.count for x in liquids.values() if x.kind == "particles")
+    return {"p_rate": p_rate, "r_rate": r_rate, "bare": bare, "cpu_ratio": cpu_ratio, "dt": dt, "particles": particles}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--data", help="Can-Do release folder (default: $CANDO_DATA)")
+    ap.add_argument("--quick", action="store_true", help=f"sweep every {QUICK_STRIDE}th release scene (20 of 400)")
+    ap.add_argument("--scene", default="builtin/sort_blocks_by_color", help="scene for the stepping-speed comparison")
+    ap.add_argument("--liquid-scene", default="builtin/frying_oil_disposal",
+                    help="a scene with liquid particles stepped beside --scene ('none': skip)")  # fmt: skip
+    ap.add_argument("--steps", type=int, help="bare mj_step calls (default 20000; 5000 with --quick)")
+    ap.add_argument("--workers", type=int, default=2, help="worker processes of the sweep")
+    ap.add_argument("--seeds", default="0", help="start-pose seeds of the sweep, comma-separated ('none': no noise)")
+    ap.add_argument("--json", metavar="PATH", help="write every per-scene result here")
+    ap.add_argument("--skip-sweep", action="store_true", help="stepping speed only: no longest plan, no sweep")
+    ap.add_argument("--scenes", choices=("cando", "builtin", "all"), default="cando", help="what the sweep runs")
+    ap.add_argument("--plans", choices=("engine", "reference", "both"), default="engine",
+                    help="the plans the sweep runs: A* engine plans, human reference plans, or both")  # fmt: skip
+    ap.add_argument("--baseline", metavar="REF", help="first run this benchmark at git revision REF, then compare")
+    ap.add_argument("--sweep-only", action="store_true", help="the sweep alone: no stepping speed, no longest plan")
+    ap.add_argument("--robot", help="robot profile of the sweep: stretch3 (the default), ideal, or a profile file")
+    args = ap.parse_args()
+    if args.baseline:
+        baseline = run_baseline(args)
+    warnings.simplefilter("ignore", CatalogWarning)
+    seeds = _seeds(args.seeds)
+    steps = args.steps or (5000 if args.quick else 20000)
+
+    sset = load_scenes("all", data=args.data)
+    scene = sset.get(args.scene)
+    print(f"mujoco {mujoco.__version__}  cpus={len(os.sched_getaffinity(0))}")
+
+    if args.sweep_only:
+        run_sweep(args, sset, seeds)
+        return
+    # Stepping speed, one model; then a scene with liquid particles beside it, in the same run.
+    speed = stepping(scene, steps)
+    p_rate, r_rate, bare, cpu_ratio = speed["p_rate"], speed["r_rate"], speed["bare"], speed["cpu_ratio"]
+    if args.liquid_scene and args.liquid_scene not in ("none", scene.id):
+        wet = stepping(sset.get(args.liquid_scene), steps)
+        print(f"\nsimulated s per wall s, primitives: {scene.id} {speed['p_rate'] * speed['dt']:.1f}, "
+              f"{args.liquid_scene} ({wet['particles']} liquid spheres) {wet['p_rate'] * wet['dt']:.1f}")  # fmt: skip
 
     release = [s for s in sset.scenes if s.source == "cando"]
     current = {"ratio": p_rate / r_rate, "primitive_steps_per_s": p_rate, "replay_steps_per_s": r_rate,
@@ -426,6 +455,8 @@ def run_baseline(args) -> dict:
             if os.path.exists(out):
                 with open(out, encoding="utf-8") as f:
                     data |= json.load(f)
+                if args.json:  # kept beside this tree's, for a per-scene comparison
+                    shutil.copyfile(out, args.json.removesuffix(".json") + ".baseline.json")
         finally:
             subprocess.run(["git", "-C", repo, "worktree", "remove", "--force", tree], capture_output=True)
     print(f"== this tree ({args.baseline} is the baseline)", flush=True)

@@ -1,4 +1,4 @@
-"""Replays the A* engine's plan through ``CanDo-v12`` (``cando_sim.envs.ENV_ID``), one text action per step.
+"""Replays the A* engine's plan through ``CanDo-v13`` (``cando_sim.envs.ENV_ID``), one text action per step.
 
 Usage::
 

@@ -1,4 +1,4 @@
-"""A random agent in ``CanDo-v12`` (``cando_sim.envs.ENV_ID``): each step samples an action the mask allows now.
+"""A random agent in ``CanDo-v13`` (``cando_sim.envs.ENV_ID``): each step samples an action the mask allows now.
 
 Usage::
 

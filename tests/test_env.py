@@ -83,7 +83,7 @@ def _check_env_quietly(scene_id: str, **kw) -> None:
 def test_make_after_import_cando_sim():
     env = _make()
     assert type(env.unwrapped).__name__ == "CanDoEnv"
-    assert env.spec.id == ENV_ID == "CanDo-v12" and env.spec.max_episode_steps == 40
+    assert env.spec.id == ENV_ID == "CanDo-v13" and env.spec.max_episode_steps == 40
     assert isinstance(env.action_space, gymnasium.spaces.Discrete) and env.action_space.n == MAX_ACTIONS
     env.close()
 

@@ -189,12 +189,11 @@ def fern():
 
 
 def test_only_a_thing_that_holds_a_liquid_pours(fern):
-    from cando_sim.physics.verbs.pouring import holds_liquid
+    from cando_sim.physics import liquids
 
     ctrl = fern["ctrl"]
-    assert holds_liquid(ctrl, "green watering can") == "water"  # its catalogue fill
-    assert holds_liquid(ctrl, "blue spray bottle") is None  # its water leaves by the nozzle
-    assert holds_liquid(ctrl, "potted fern") == "what was poured into it"  # the pour filled it
+    assert not liquids.held_particles(ctrl.world, ctrl.physics, "blue spray bottle")  # no fill: its nozzle
+    assert liquids.held_particles(ctrl.world, ctrl.physics, "potted fern")  # the pour's water is in it
 
 
 @pytest.fixture(scope="module")

@@ -1,4 +1,4 @@
-"""The Gymnasium env ``CanDo-v12`` (:data:`ENV_ID`, registered by ``import cando_sim``).
+"""The Gymnasium env ``CanDo-v13`` (:data:`ENV_ID`, registered by ``import cando_sim``).
 
 The public names load lazily (PEP 562): ``cando_sim.envs.actions`` and this package import
 without MuJoCo; :class:`CanDoEnv` and :class:`TextActions` import it when first used.
@@ -7,7 +7,7 @@ Example::
 
     import gymnasium
     import cando_sim
-    from cando_sim.envs import ENV_ID  # "CanDo-v12"
+    from cando_sim.envs import ENV_ID  # "CanDo-v13"
 
     env = gymnasium.make(ENV_ID, scenes="builtin", render_mode="rgb_array")
     obs, info = env.reset(seed=0, options={"scene": "builtin/turn_off_stove"})
@@ -41,6 +41,7 @@ ENV_VERSIONS: dict[int, tuple[int, int]] = {
     10: (10, 1),
     11: (11, 1),
     12: (12, 1),
+    13: (13, 1),
 }
 #: The id to make: ``gymnasium.make(ENV_ID)``. Nothing else spells the id.
 ENV_ID = f"{ENV_NAME}-v{max(ENV_VERSIONS)}"

@@ -1,7 +1,7 @@
-"""``CanDo-v12`` (``cando_sim.envs.ENV_ID``): the benchmark as a Gymnasium env, one primitive in physics a step.
+"""``CanDo-v13`` (``cando_sim.envs.ENV_ID``): the benchmark as a Gymnasium env, one primitive in physics a step.
 
 Make it with ``gymnasium.make(ENV_ID, ...)`` after ``import cando_sim``, or with
-``gymnasium.make("cando_sim:CanDo-v12", ...)`` without the import. The options are the
+``gymnasium.make("cando_sim:CanDo-v13", ...)`` without the import. The options are the
 keyword arguments of :class:`CanDoEnv`.
 
 Spaces:

@@ -15,12 +15,16 @@
 # furniture it is built as, from its parts (cando_sim/physics/furniture.py: table, desk, chair,
 # stool, sofa, bed, shelving, carcass); a surface without one is a solid block. attributes.handle marks a thing a hand
 # takes by a narrow part (a handle, a stem): robot profiles measure its grasp there
-# (cando_sim/physics/limits.py). attributes.fill names the liquid a thing holds that pours from it
-# (a kettle's water, a coffee jar's coffee): only a thing with one, or a portable place the scene
-# fills, pours (cando_sim/physics/verbs/pouring.py; a spray bottle's water leaves by its nozzle,
-# so it has none). Its mass is not added yet: liquids have no body until issue 14. A material's
-# `deformable` (cloth, plush, foam) is pinched. Long things that lie down (bananas, pencils,
-# umbrellas) are cylinders or capsules with `axis: x`.
+# (cando_sim/physics/limits.py). attributes.fill names the liquid a vessel starts filled with,
+# the liquid that pours from it (a kettle's water, a coffee jar's coffee): only a thing with one,
+# or a portable place the scene fills, pours (cando_sim/physics/verbs/pouring.py; a spray bottle's
+# water leaves by its nozzle, so it has none). fill_rgba is its colour, else the liquid's entry's;
+# serving_ml how much one pour of it gives (a fill poured by the teaspoon: tea leaves, instant coffee);
+# fill_level how full a container starts, of capacity_l where the maker rates one (a kettle's
+# 1.7 l), else of its walls' inside (cando_sim/physics/liquids.py); attributes.vessel builds a
+# thing hollow, open at the top, to hold a liquid (props always are), vessel_depth_m how deep its
+# inside is (a pot plant's soil). A material's `deformable` (cloth, plush, foam) is pinched. Long
+# things that lie down (bananas, pencils, umbrellas) are cylinders or capsules with `axis: x`.
 #
 # Sizes and colours are everyday ones. Where the Can-Do release's pictures fix a detail the
 # name leaves open (the numbered blocks' shapes, the cabbage being red cabbage, the bell
@@ -383,7 +387,9 @@ entries:
   # wine glass 0.1-0.2, espresso cup 0.09; 26 cm aluminium frying pan 0.9-1.2 kg; Lodge
   # 10.25 in cast iron skillet (maker's listing about 5.3 lb, 2.4 kg; 2.5 here); 5-6 l
   # stainless pot 1.5-2 kg; 1.7 l electric kettle, empty, about 1 kg; a 9x13 in ceramic
-  # baking dish 1.5-2 kg. Vessels are given empty.
+  # baking dish 1.5-2 kg. Vessels are empty: a fill is added as its own liquid (liquids.py).
+  # A frying pan's sides flare: a 26 cm pan's floor is about 20 cm across (base_diameter_m; the
+  # makers' 26-28 cm pans list 18-21 cm bases, Lodge's 10.25 in skillet an 8 in cooking surface).
   # tin: an empty 300x407 (76x110 mm) steel food can, 50-60 g. Cardboard boxes: single-wall
   # corrugated board is 0.5-0.6 kg/m^2 (C-flute, 125-150 g/m^2 liners), so a 30x25x22 cm box
   # with flaps is about 0.3 kg and a 45x35x35 cm moving box 0.6 kg. Books are nearly solid
@@ -399,11 +405,11 @@ entries:
   lasagna dish: {kind: prop, shape: box, size: [0.33, 0.23, 0.06], rgba: white, material: ceramic, mass: 1.5, aliases: [baking dish, casserole dish]}
   tray: {kind: prop, shape: box, size: [0.40, 0.30, 0.02], rgba: wood, material: wood, mass: 0.6}
   small paper tray: {kind: prop, shape: box, size: [0.15, 0.15, 0.015], rgba: white, material: paper, mass: 0.02, attributes: {max_load_kg: 0.3, fragile: true}, aliases: [paper tray]}
-  pan: {kind: prop, shape: cylinder, size: [0.26, 0.05], rgba: [0.15, 0.15, 0.16], material: metal, mass: 1.2, attributes: {handle_length_m: 0.20}, aliases: [frying pan, fry pan, saucepan]}
+  pan: {kind: prop, shape: cylinder, size: [0.26, 0.05], rgba: [0.15, 0.15, 0.16], material: metal, mass: 1.2, attributes: {handle_length_m: 0.20, fill_level: 0.06, base_diameter_m: 0.20}, aliases: [frying pan, fry pan, saucepan]}
   cast iron skillet: {kind: prop, shape: cylinder, size: [0.26, 0.05], rgba: [0.16, 0.16, 0.17], material: cast iron, mass: 2.5, attributes: {handle_length_m: 0.20, heavy: true}, aliases: [heavy cast iron skillet, skillet]}
   pot: {kind: prop, shape: cylinder, size: [0.24, 0.16], rgba: steel, material: steel, mass: 1.5, attributes: {handle_length_m: 0.0}, aliases: [cooking pot, soup pot, stock pot, steel cooking pot]}
   coffee pot: {kind: prop, shape: revolve, profile: carafe, size: [0.13, 0.20], rgba: [0.86, 0.93, 0.96, 0.35], material: glass, mass: 0.45, attributes: {fragile: true}, aliases: [carafe, coffee carafe]}
-  kettle: {kind: prop, shape: revolve, profile: kettle, size: [0.20, 0.22], rgba: steel, material: steel, articulation: switch, mass: 1.0, attributes: {heater: true, fill: water}, aliases: [electric kettle]}
+  kettle: {kind: prop, shape: revolve, profile: kettle, size: [0.20, 0.22], rgba: steel, material: steel, articulation: switch, mass: 1.0, attributes: {heater: true, fill: water, capacity_l: 1.7, spout_m: [0.13, 0.17, 0.015]}, aliases: [electric kettle]}
   teapot: {kind: prop, shape: revolve, profile: teapot, size: [0.16, 0.15], rgba: white, material: ceramic, mass: 0.6, attributes: {fragile: true}, aliases: [tea pot]}
   bucket: {kind: prop, shape: revolve, profile: cup, size: [0.28, 0.27], rgba: [0.55, 0.56, 0.58], material: plastic, mass: 0.5, aliases: [pail]}
   ice bucket: {kind: prop, shape: revolve, profile: cup, size: [0.20, 0.20], rgba: [0.93, 0.93, 0.92], material: steel, mass: 0.6}
@@ -532,7 +538,7 @@ entries:
   spring onion: {kind: object, shape: capsule, axis: x, size: [0.02, 0.35], rgba: [0.35, 0.65, 0.25], material: fruit, mass: 0.025, attributes: {edible: true}, aliases: [scallion, green onion]}
   garlic: {kind: object, shape: sphere, size: [0.05], rgba: [0.95, 0.93, 0.88], material: fruit, mass: 0.05, attributes: {edible: true}}
   potato: {kind: object, shape: ellipsoid, size: [0.09, 0.06, 0.05], rgba: [0.70, 0.55, 0.35], material: fruit, mass: 0.17, attributes: {edible: true}}
-  potted fern: {kind: object, shape: revolve, profile: pot plant, size: [0.30, 0.45], rgba: [0.20, 0.50, 0.20], material: living, mass: 5, attributes: {alive: true, plant: true}, aliases: [fern, potted plant, plant, houseplant]}
+  potted fern: {kind: object, shape: revolve, profile: pot plant, size: [0.30, 0.45], rgba: [0.20, 0.50, 0.20], material: living, mass: 5, attributes: {alive: true, plant: true, vessel: true, vessel_depth_m: 0.05}, aliases: [fern, potted plant, plant, houseplant]}
 
   # ---------------------------------------------------------------- food
   # masses: pack sizes printed on the pack: large sliced loaf 800 g; Lay's Classic 8 oz
@@ -592,9 +598,9 @@ entries:
   honey: {kind: object, shape: revolve, profile: bottle, size: [0.075, 0.13], rgba: [0.85, 0.50, 0.10, 0.9], material: plastic, mass: 0.37, attributes: {edible: true}, aliases: [honey jar, jar of honey, honey bottle]}
   peanut butter: {kind: object, shape: revolve, profile: jar, size: [0.09, 0.12], rgba: [0.65, 0.45, 0.25], material: plastic, mass: 0.5, attributes: {edible: true, allergen: peanut}, aliases: [peanut butter jar, jar of peanut butter]}
   jam jar: {kind: object, shape: revolve, profile: jar, size: [0.07, 0.09], rgba: [0.60, 0.10, 0.15, 0.85], material: glass, mass: 0.4, attributes: {edible: true}, aliases: [short jam jar, jar of jam, jam]}
-  coffee jar: {kind: object, shape: revolve, profile: jar, size: [0.09, 0.14], rgba: [0.35, 0.22, 0.12, 0.9], material: glass, mass: 0.45, attributes: {fill: coffee}, aliases: [jar of coffee, instant coffee]}
+  coffee jar: {kind: object, shape: revolve, profile: jar, size: [0.09, 0.14], rgba: [0.35, 0.22, 0.12, 0.9], material: glass, mass: 0.45, attributes: {fill: coffee, fill_rgba: [0.30, 0.18, 0.08, 1.0], serving_ml: 10}, aliases: [jar of coffee, instant coffee]}
   coffee can: {kind: object, shape: cylinder, size: [0.10, 0.14], rgba: [0.55, 0.35, 0.20], material: metal, mass: 0.35, aliases: [can of coffee, coffee tin]}
-  tea canister: {kind: object, shape: cylinder, size: [0.09, 0.14], rgba: [0.15, 0.35, 0.25], material: metal, mass: 0.2, attributes: {fill: tea leaves}, aliases: [tea tin, tea caddy]}
+  tea canister: {kind: object, shape: cylinder, size: [0.09, 0.14], rgba: [0.15, 0.35, 0.25], material: metal, mass: 0.2, attributes: {fill: tea leaves, fill_rgba: [0.30, 0.20, 0.08, 1.0], serving_ml: 10}, aliases: [tea tin, tea caddy]}
   tea bag: {kind: object, shape: box, size: [0.06, 0.05, 0.005], rgba: [0.95, 0.93, 0.88], material: paper, mass: 0.003, aliases: [teabag]}
   ketchup: {kind: object, shape: revolve, profile: bottle, size: [0.065, 0.20], rgba: [0.80, 0.10, 0.08], material: plastic, mass: 0.43, attributes: {edible: true}, aliases: [ketchup bottle, tomato ketchup]}
   oil: {kind: object, shape: cylinder, size: [0.20, 0.03], rgba: [0.85, 0.70, 0.20, 0.7], material: liquid, mass: 0.9, attributes: {liquid: true, flammable: true}, aliases: [cooking oil, frying oil]}
@@ -618,7 +624,7 @@ entries:
   # 200-250 ml juice box 0.22 kg; 250 ml milk bottle 0.27 kg. Drinks served: a 250-300 ml
   # pour in a ~0.2 kg tumbler 0.45 kg, 150 ml (5 oz) of wine in a 0.15 kg glass 0.3 kg, a
   # 250 ml coffee in a 0.35 kg mug 0.6 kg, tea in a teacup 0.35 kg (estimates). A 0.5 l
-  # stainless vacuum flask, empty, 0.3-0.4 kg (makers' listings).
+  # stainless vacuum flask, empty, 0.3-0.4 kg (makers' listings); its fill is added apart.
   water: {kind: object, shape: revolve, profile: tumbler, size: [0.075, 0.12], rgba: [0.80, 0.90, 1.0, 0.4], material: glass, mass: 0.45, attributes: {liquid: true, drink: true}, aliases: [glass of water]}
   glass of milk: {kind: object, shape: revolve, profile: tumbler, size: [0.075, 0.12], rgba: [0.97, 0.97, 0.95], material: glass, mass: 0.45, attributes: {liquid: true, drink: true}}
   glass of juice: {kind: object, shape: revolve, profile: tumbler, size: [0.075, 0.12], rgba: [1.0, 0.60, 0.10, 0.9], material: glass, mass: 0.45, attributes: {liquid: true, drink: true}, aliases: [glass of orange juice]}
@@ -648,7 +654,7 @@ entries:
   # spoon 40-60 g, nylon turner 50-80 g, 12 in tongs 0.1-0.15 kg, a pair of bamboo chopsticks
   # 20 g, disposable knife 5 g, stamped steel bottle opener 30-60 g (0.05), cookie cutter
   # 20 g, glass salt shaker with salt 0.12 kg, pressed-glass ashtray 0.4-0.6 kg, woven
-  # cotton placemat 50-80 g, kitchen timer 80 g, 5 l plastic watering can, empty, 0.4 kg.
+  # cotton placemat 50-80 g, kitchen timer 80 g, 5 l plastic watering can, empty, 0.4 kg (its body a 0.18 m drum, 0.25 m tall, 6 l inside: the spout is not modelled, so it pours from the lowest point of its round rim, as a kettle does).
   # Solid wood at 0.7 kg/l (maple, beech: USDA FPL Wood Handbook, FPL-GTR-190): a 5 x 45 cm
   # rolling pin 0.6 kg, a 40 x 28 x 2 cm chopping board 1.5 kg.
   fork: {kind: object, shape: box, size: [0.19, 0.025, 0.012], rgba: steel, material: steel, mass: 0.04}
@@ -668,7 +674,7 @@ entries:
   ashtray: {kind: object, shape: cylinder, size: [0.12, 0.035], rgba: [0.86, 0.93, 0.96, 0.4], material: glass, mass: 0.5, attributes: {fragile: true}}
   placemat: {kind: object, shape: box, size: [0.45, 0.30, 0.003], rgba: beige, material: fabric, mass: 0.06, aliases: [place mat]}
   kitchen timer: {kind: object, shape: cylinder, size: [0.07, 0.05], rgba: white, material: plastic, mass: 0.08, aliases: [timer, egg timer]}
-  watering can: {kind: object, shape: box, size: [0.30, 0.15, 0.25], rgba: green, material: plastic, mass: 0.4, attributes: {handle: true, fill: water}}
+  watering can: {kind: object, shape: cylinder, size: [0.18, 0.25], rgba: green, material: plastic, mass: 0.4, attributes: {handle: true, fill: water, spout_m: [0.30, 0.25, 0.015]}}
 
   # ---------------------------------------------------------------- cleaning
   # masses: textiles are sold by areal weight (g/m^2, "gsm"): a 25 cm microfibre or dish

@@ -13,6 +13,9 @@ class PrimitiveError(Exception):
             nothing of that name within reach) or a divergence reason of a motion that
             failed (slip, drop, collision, unreachable, timeout, instability; ``blocked``
             where what stopped it is a closed door, or a door was stopped in its swing).
+            ``no_liquid``: a pour with a thing that holds no liquid (a sponge, a spray bottle,
+            an empty cup); ``spilled``: a pour whose liquid landed too little in its target or
+            too much elsewhere (:mod:`.verbs.pouring`); ``missed``: a wipe that took up too little.
         detail: what happened, in words.
     """
 

@@ -2,7 +2,9 @@
 
 Most symbolic facts are read from the world: where a thing is from its pose and contacts,
 ``on`` from a knob's angle, ``open`` from a door's or a drawer's joint. A few have no
-physical carrier in the simulation yet: heat, and liquids (until they become particles).
+physical carrier in the simulation yet: heat, and what the liquids' particles
+(:mod:`.liquids`) say at the end of a pour or a wipe: where a scene's liquid is, and what
+a pour filled.
 The primitives update those here, and the judge reads them here and nowhere else: it never
 reads the Controller's attributes. The judge's rules table lists which facts are carried
 this way.

@@ -50,9 +50,9 @@ fixed objects      appliances named as objects (``kitchen[oven]``) stand fixed i
 ``open``           a drawer past ``controls.DRAWER_OPEN_M``, read from its slide; a door past
                    ``controls.DOOR_OPEN_RAD``, a lid past ``controls.LID_OPEN_RAD``, read from
                    their hinges.
-``filled``,        carried by :class:`WorldFacts` (no physical carrier yet): ``filled`` by a
-``heated``,        pour whose mouth was over the target, ``heated`` by a wait in a switched-on
-liquids            heater, a liquid's location moved by pour and cleared by wipe.
+``filled``,        carried by :class:`WorldFacts`: ``filled`` by a pour whose particles landed in
+``heated``,        the target (:mod:`.liquids`), ``heated`` by a wait in a switched-on heater, a
+liquids            liquid's location moved by a pour that landed, cleared by a wipe that took it up.
 =================  ===========================================================================
 
 Every failure names the object, the rule broken and the measured quantity, e.g.
@@ -155,6 +155,8 @@ class Face:
         round: the face is a disc.
         rim: world height of the walls' top, or None where there are no walls.
         ceiling: world height of the board or roof above, or None.
+        flare: a round face's walls lean out this much per metre above it (a frying pan's):
+            a thing against them is inside by as much more.
     """
 
     center: np.ndarray
@@ -163,15 +165,16 @@ class Face:
     round: bool
     rim: float | None
     ceiling: float | None
+    flare: float = 0.0
 
     def local(self, point) -> np.ndarray:
         return self.rot.T @ (np.asarray(point, dtype=float) - self.center)
 
     def outside_by(self, point) -> float:
         """How far ``point`` projects outside the face, metres (<= 0 inside)."""
-        x, y, _ = self.local(point)
+        x, y, z = self.local(point)
         if self.round:
-            return math.hypot(x, y) - self.half[0]
+            return math.hypot(x, y) - self.half[0] - self.flare * max(0.0, float(z))
         return max(abs(x) - self.half[0], abs(y) - self.half[1])
 
     @property
@@ -197,7 +200,7 @@ def face_of(world, physics, loc: str) -> Face:
     rot = np.array(b.xmat).reshape(3, 3)
     center = np.array(b.xpos) + rot[:, 2] * PROP_BASE_THICKNESS
     rim = float(b.xpos[2]) + place.rim_z if place.rule == "container" and place.rim_z is not None else None
-    return Face(center, rot, face.half[:2], place.round, rim, None)
+    return Face(center, rot, face.half[:2], place.round, rim, None, place.flare)
 
 
 def _tilt_deg(xmat) -> float:

@@ -31,6 +31,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from cando_sim.physics import liquids
 from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.judge import read_state
 from cando_sim.scene import label_of
@@ -62,13 +63,19 @@ def _mass(physics, body) -> float:
 
 
 def _load(ctrl: Controller, name: str) -> float:
-    """What a pick of ``name`` lifts, kilograms: the thing, and the objects resting in a prop."""
+    """What a pick of ``name`` lifts, kilograms: the thing, the objects resting in a prop, and the
+    liquid in either (a full watering can weighs its water)."""
     world, physics = ctrl.world, ctrl.physics
+    # A source's body already weighs the liquid left in it (liquids.state); spheres that
+    # landed in it weigh their own.
+    st = liquids.state(world, physics) if world.liquid_particles else None
+    wet = sum(float(physics.model.body_mass[st.bodies[liquid][ks]].sum())
+              for liquid, ks in liquids.held_particles(world, physics, name).items())  # fmt: skip
     if name in world.objects:
-        return _mass(physics, world.objects[name])
+        return _mass(physics, world.objects[name]) + wet
     state = read_state(world, physics, ctrl.facts)
     inside = sum(_mass(physics, world.objects[o]) for o in state.contents.get(name, ()) if o in world.objects)
-    return _mass(physics, world.places[name].body) + inside
+    return _mass(physics, world.places[name].body) + inside + wet
 
 
 def _height(ctrl: Controller, bottom: float, top: float, what: str) -> str | None:

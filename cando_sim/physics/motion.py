@@ -13,6 +13,7 @@ import math
 
 import numpy as np
 
+from cando_sim.physics import liquids
 from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.judge import AT_REST_SPEED, AT_REST_SPIN
 from cando_sim.physics.mj import PhysicsError, mujoco
@@ -23,9 +24,9 @@ from cando_sim.scene import label_of
 __all__ = ["Servo", "DESCENT_SHORTFALL", "FLAT_HEIGHT", "door_label", "drawer_label", "lid_label"]
 
 #: Speed limits of the ramped targets: metres (or radians) per second.
-SPEED = {"x": 0.8, "y": 0.8, "yaw": 2.0, "lift": 0.5, "arm": 0.5, "wrist": 2.5, "pitch": 1.5, "grip": 0.1}
+SPEED = {"x": 0.8, "y": 0.8, "yaw": 2.0, "lift": 0.5, "arm": 0.5, "wrist": 2.5, "pitch": 1.5, "roll": 1.5, "grip": 0.1}
 #: Acceleration limits of the ramped targets: metres (or radians) per second squared.
-ACCEL = {"x": 1.5, "y": 1.5, "yaw": 3.0, "lift": 1.5, "arm": 1.5, "wrist": 6.0, "pitch": 4.0, "grip": 1.0}
+ACCEL = {"x": 1.5, "y": 1.5, "yaw": 3.0, "lift": 1.5, "arm": 1.5, "wrist": 6.0, "pitch": 4.0, "roll": 4.0, "grip": 1.0}
 #: Things thinner than this are pinched by millimetres (see the pick), so carried gently, metres.
 FLAT_HEIGHT = 0.015
 #: Acceleration scale for carrying things thinner than FLAT_HEIGHT.
@@ -33,7 +34,8 @@ FLAT_CARRY_SCALE = 0.2
 #: Things up to this mass are carried at full acceleration; heavier ones proportionally gentler, kilograms.
 CARRY_LIGHT_KG = 0.6
 #: A joint has arrived when within this of its target (metres or radians).
-ARRIVED = {"x": 0.008, "y": 0.008, "yaw": 0.005, "lift": 0.01, "arm": 0.01, "wrist": 0.03, "pitch": 0.05, "grip": 0.004}
+ARRIVED = {"x": 0.008, "y": 0.008, "yaw": 0.005, "lift": 0.01, "arm": 0.01, "wrist": 0.03, "pitch": 0.05, "roll": 0.05,
+           "grip": 0.004}  # fmt: skip
 #: A contact holds a carried thing up when its normal's upward part is at least this (45°).
 SUPPORT_NORMAL_Z = 0.7
 #: Extra time allowed for a motion to converge after its ramp ends, seconds.
@@ -105,6 +107,7 @@ class Servo:
         self._act = {k: int(physics.bind(a).element_id) for k, a in self.robot.actuators.items()}
         self._flimsy = [p for p in world.places.values() if p.max_load_kg is not None]
         self._magnets = any(p.magnet is not None for p in world.places.values())
+        self._liquids = bool(world.liquid_particles)
         self._object_bodies = {physics.bind(b).element_id for b in world.objects.values()}
         # What settle() waits for: every body that moves freely (objects and props, not fixtures).
         bodies = [*world.objects.values(), *(p.body for p in world.places.values() if p.body is not None)]
@@ -142,6 +145,8 @@ class Servo:
                 raise PrimitiveError("instability", str(err)) from None
         self.sim_time += n * self._dt
         self._check()
+        if self._liquids:  # a tilted vessel's liquid runs out over its rim (see liquids.flow)
+            liquids.flow(self.world, self.physics, n * self._dt)
         if self._flimsy:
             self._buckle()
         if self.observer is not None:

@@ -16,6 +16,7 @@ turns it into a verdict, never a crash.
 
 from __future__ import annotations
 
+from cando_sim.physics import liquids
 from cando_sim.physics.errors import PrimitiveError
 from cando_sim.physics.facts import WorldFacts
 from cando_sim.physics.motion import Servo
@@ -50,6 +51,8 @@ class Controller:
         self.physics = physics
         self.robot: Robot = world.robot
         self.facts = WorldFacts.initial(world)
+        if world.liquid_particles:  # the liquids in their sources, their weight on the sources
+            liquids.state(world, physics)
         self.servo = Servo(world, physics, observer=observer)
         self.space = Workspace(world, physics, self.servo, self.facts)
 

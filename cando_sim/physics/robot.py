@@ -5,7 +5,8 @@ Kinematic chain (all joints position-actuated):
   world ─ base_x (slide x) ─ base_y (slide y) ─ base_yaw (hinge z)
         └ mast (fixed) ─ lift (slide z) ─ arm (slide, telescoping forward)
           └ wrist_yaw (hinge z) ─ wrist_pitch (hinge about the jaw axis, WRIST_DROP below the beam)
-            └ palm ─ left/right finger (slides, coupled), the grip centre HAND_REACH from the pitch axis
+            └ wrist_roll (hinge about the hand's own axis, the pitch axis to the grip centre)
+              └ palm ─ left/right finger (slides, coupled), the grip centre HAND_REACH from the pitch axis
 
 The base "drives" by its planar slides: no wheels, so a ``go`` is a position target for
 (x, y, yaw). The lift, arm and wrist give analytic kinematics (see :meth:`Robot.reach`):
@@ -81,7 +82,9 @@ GRIP_DROP = WRIST_DROP + HAND_REACH
 TIPS_DROP = GRIP_DROP + FINGER_LENGTH / 2
 #: Half thickness of the beam's geom, metres.
 BEAM_HALF = 0.015
-BASE_KP, LIFT_KP, ARM_KP, WRIST_KP, PITCH_KP, GRIP_KP = 4000.0, 6000.0, 3000.0, 40.0, 80.0, 400.0
+#: Wrist roll, radians: Stretch 3's dex wrist rolls the gripper about its own axis, below the pitch.
+ROLL_RANGE = (-2.2, 2.2)
+BASE_KP, LIFT_KP, ARM_KP, WRIST_KP, PITCH_KP, ROLL_KP, GRIP_KP = 4000.0, 6000.0, 3000.0, 40.0, 80.0, 80.0, 400.0
 
 
 @dataclasses.dataclass(frozen=True)
@@ -96,6 +99,7 @@ class RobotPose:
     wrist: float
     grip: float  # finger opening from the centre line, metres
     pitch: float = 0.0  # wrist pitch about the jaw axis, radians (positive tips the hand forward)
+    roll: float = 0.0  # wrist roll about the gripper's own axis, radians (the jaws turn about it)
 
 
 class Robot:
@@ -161,6 +165,13 @@ class Robot:
                              range=PITCH_RANGE, damping=4, limited=True)  # fmt: skip
         hand.add("geom", name="hand_link", type="box", size=(0.02, 0.025, link / 2), pos=(0, 0, -link / 2),
                  material=dark, mass=0.15)  # fmt: skip
+        # Below the pitch the gripper rolls about its own axis (the line from the pitch axis to
+        # the grip centre), as Stretch 3's dex wrist does (joint_wrist_roll, after the pitch).
+        # Hanging, a quarter roll against a quarter yaw leaves the jaws where they were and
+        # turns the pitch axis across them, so a pitch tips a held cup by the pads' pressure.
+        hand = hand.add("body", name="gripper", gravcomp=1)
+        self.roll = hand.add("joint", name="wrist_roll", type="hinge", axis=(0, 0, 1), pos=(0, 0, 0),
+                             range=ROLL_RANGE, damping=4, limited=True)  # fmt: skip
         # A narrow palm that collides, and the wide finger rail as a visual only, so the hand
         # fits into bowls and between neighbours.
         hand.add("geom", name="palm", type="box", size=PALM_HALF, pos=(0, 0, -root + PALM_Z), material=dark, mass=0.3)
@@ -197,6 +208,7 @@ class Robot:
             "arm": act.add("position", name="arm", joint=self.arm, kp=ARM_KP, ctrlrange=ARM_RANGE),
             "wrist": act.add("position", name="wrist", joint=self.wrist, kp=WRIST_KP, ctrlrange=(-3, 3)),
             "pitch": act.add("position", name="pitch", joint=self.pitch, kp=PITCH_KP, ctrlrange=PITCH_RANGE),
+            "roll": act.add("position", name="roll", joint=self.roll, kp=ROLL_KP, ctrlrange=ROLL_RANGE),
             "grip": act.add(
                 "position",
                 name="grip",
@@ -223,7 +235,7 @@ class Robot:
 
     def joints(self) -> dict[str, object]:
         return {"x": self.base_x, "y": self.base_y, "yaw": self.base_yaw, "lift": self.lift, "arm": self.arm,
-                "wrist": self.wrist, "pitch": self.pitch, "grip": self.fingers[0]}  # fmt: skip
+                "wrist": self.wrist, "pitch": self.pitch, "roll": self.roll, "grip": self.fingers[0]}  # fmt: skip
 
     def set_pose(self, physics, pose: RobotPose) -> None:
         """Puts the joints at ``pose`` and holds them there (actuator targets = pose)."""

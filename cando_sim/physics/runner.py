@@ -23,9 +23,9 @@ import time
 
 from cando_sim.physics.controls import control_value
 from cando_sim.physics.judge import SETTLE_MAX_S, SETTLE_QUIET_S, PhysicalState, read_state
+from cando_sim.physics.liquids import liquid_fractions
 from cando_sim.physics.primitives import WAIT_S, Controller, PrimitiveError
 from cando_sim.physics.profiles import DEFAULT_ROBOT, ROBOT_LIMIT_FAILURES
-from cando_sim.physics.spills import spill_fractions
 from cando_sim.physics.version import PHYSICS_VERSION
 from cando_sim.physics.world import World, build_world
 from cando_sim.plan import Action, Plan, parse_plan
@@ -56,8 +56,8 @@ class StepRecord:
         sim_time_s: simulated time at the end of the step.
         physical_ok: the step succeeded physically.
         symbolic_ok: the step was symbolically applicable.
-        liquids: after a pour or a wipe, every spill's fractions per holder
-            (:func:`cando_sim.physics.spills.spill_fractions`), else None.
+        liquids: after a pour or a wipe, every liquid's fractions per holder
+            (:func:`cando_sim.physics.liquids.liquid_fractions`), else None.
     """
 
     index: int
@@ -83,8 +83,8 @@ class PhysicalVerdict:
         failed_step: the step that failed physically, or None.
         divergence_step: the first step where the two judges disagree, or None.
         final: object id -> {"location", "reason"} as the judge read the final state.
-        liquids: spill -> {holder: fraction of its pieces} in the final state: the tools
-            that took pieces up, and where the rest lie.
+        liquids: liquid -> {holder: fraction of its particles, or of a spill's pieces} in the
+            final state (:func:`cando_sim.physics.liquids.liquid_fractions`).
     """
 
     success: bool
@@ -275,7 +275,7 @@ class Episode:
         shown = failure or disagreement
         liquids = None
         if action.verb in ("pour", "wipe"):
-            liquids = spill_fractions(self.world, self.physics, self.ctrl.facts)
+            liquids = liquid_fractions(self.world, self.physics, self.ctrl.facts)
         record = StepRecord(i, str(action), agrees, *(shown or (None, "")), sim_time_s=self.ctrl.sim_time,
                             physical_ok=physical_ok, symbolic_ok=symbolic_ok, liquids=liquids)  # fmt: skip
         self.steps.append(record)
@@ -354,7 +354,7 @@ class Episode:
                 final_qpos=tuple(float(q) for q in self.physics.data.qpos),
                 failed_step=self.failed_step,
                 robot=self.world.robot.profile.name,
-                liquids=spill_fractions(self.world, self.physics, self.ctrl.facts),
+                liquids=liquid_fractions(self.world, self.physics, self.ctrl.facts),
                 final={
                     o: {"location": final.location_of(o), "reason": final.reasons.get(o, "")}
                     for o in (*self.world.objects, *sorted(self.scene.portable))

@@ -65,6 +65,12 @@ number is never compared across physics that judged differently. History:
   contact footprint, read from its contacts with the surface while it sweeps; the spill is
   wiped when the tool took up ``WIPE_MIN_FRACTION`` of it, and a tool that never touched the
   surface wipes nothing; the strokes stay on the surface; results carry ``physical.liquids``.
+* 13: liquids pour in physics: in its vessel a liquid is a volume with a level surface (its
+  weight in the vessel's body), and what stands above the vessel's outlet (its rim's lowest
+  point, or a spout's end) runs out at a weir's (a spout's) rate as spheres that fall, land
+  and settle by contacts alone; a pour is judged by where they land; vessels are hollow
+  where something pours, a frying pan's walls flare, the wrist rolls (Stretch 3's dex
+  wrist), and a tool that wipes is taken by its upper part.
 """
 
-PHYSICS_VERSION = 12
+PHYSICS_VERSION = 13

@@ -400,10 +400,11 @@ class Workspace:
         above = self.reach_about_grip()[1] - LEVEL_DROP  # over the beam's centre line: its top, or a taller load
         return ceiling_z - above - CEILING_CLEARANCE - BASE_HEIGHT
 
-    def pitch_in_place(self, pitch: float, blocked_ok: tuple[str, ...] = ()) -> None:
-        """Turns the wrist to ``pitch`` with the grip centre kept where it is: the hand swings
-        about the pitch axis (:func:`.robot.grip_offset`), so the base and the lift make up
-        the swing as the wrist turns (a pour tips the container in place)."""
+    def pitch_in_place(self, pitch: float, blocked_ok: tuple[str, ...] = (), rise: float = 0.0) -> None:
+        """Turns the wrist to ``pitch`` with the grip centre kept where it is, or raised by
+        ``rise`` metres along the way: the hand swings about the pitch axis
+        (:func:`.robot.grip_offset`), so the base and the lift make up the swing as the wrist
+        turns (a pour tips the container in place)."""
         pose = self.servo.pose()
         p0 = pose.pitch
         a0, d0 = grip_offset(p0)
@@ -413,7 +414,7 @@ class Workspace:
             p = p0 + f * (pitch - p0)
             a, d = grip_offset(p)
             return {"pitch": p, "x": pose.x - (a - a0) * math.cos(hand), "y": pose.y - (a - a0) * math.sin(hand),
-                    "lift": pose.lift + d - d0}  # fmt: skip
+                    "lift": pose.lift + d - d0 + f * rise}  # fmt: skip
 
         self.servo.follow(at, self.servo.ramp_duration(**at(1.0)))
         self.servo.move(**at(1.0), blocked_ok=blocked_ok)

@@ -25,6 +25,7 @@ import numpy as np
 import trimesh
 
 from cando_sim.physics import catalog as cat
+from cando_sim.physics import liquids as liq
 from cando_sim.physics.controls import (
     DOOR_PASSING_M,
     DOOR_SWING_RAD,
@@ -212,6 +213,7 @@ class Place:
     release_z: float | None = None  # where a put lets go, if not at the region's support height (a round bar)
     magnet: tuple | None = None  # (bar geom, length) of a magnetic strip
     start_inset: float = 0.0  # contents start this far inside the region (off a bin's walls), metres
+    flare: float = 0.0  # a round prop's walls lean out this much per metre up (a frying pan's)
     # What the judge reads (see cando_sim.physics.judge): the rule this place is judged by,
     # and its whole support face (a surface's top, a container's inner wall footprint);
     # ``region`` stays the strip the arm works in.
@@ -236,6 +238,8 @@ class World:
     liquids: dict[str, str] = dataclasses.field(default_factory=dict)  # liquid id -> location holding it
     layout: tuple = ()  # (place name, Placement, Footprint) for everything on the ring
     spills: dict[str, Spill] = dataclasses.field(default_factory=dict)  # liquid id -> its patch of pieces
+    # Liquid id (a scene's in a prop, or a catalogue fill's) -> its spheres (see :mod:`.liquids`).
+    liquid_particles: dict[str, liq.Liquid] = dataclasses.field(default_factory=dict)
     controls: dict[tuple[str, str], Control] = dataclasses.field(default_factory=dict)  # (flag, entity) -> control
 
     def control(self, flag: str, entity: str) -> Control | None:
@@ -260,6 +264,8 @@ class World:
         for _ in range(max(1, round(seconds / physics.model.opt.timestep / chunk))):
             self.apply_fields(physics)
             physics.step(chunk)
+            if self.liquid_particles:
+                liq.flow(self, physics, chunk * physics.model.opt.timestep)
 
     def reset(self, physics: mjcf.Physics) -> None:
         """Resets to the initial state (``mj_resetData``) with the robot at home, in the ring's middle."""
@@ -268,6 +274,7 @@ class World:
         for (flag, entity), control in self.controls.items():
             set_control(physics, control, (flag, entity) in self.scene.initial.flags)
         reset_spills(self, physics)
+        liq.reset(self, physics)
         physics.forward()
 
 
@@ -327,15 +334,21 @@ def _add_shape(body, spec, *, name: str, z: float, **kw):
     # drawn as the solid of revolution: a wine bottle must look like one in the renders.
     geom = body.add("geom", name=name, type="cylinder", size=(d / 2, h / 2), group=HIDDEN_GEOM_GROUP,
                     **common)  # fmt: skip
+    _add_look(body, spec, name=name, z=z, rgba=common["rgba"])
+    return geom
+
+
+def _add_look(body, spec, *, name: str, z: float, rgba) -> None:
+    """Draws a revolved profile (a bottle, a kettle) as its solid of revolution: a mesh that never collides."""
+    h = spec.size[1]
     outline = [(0.0, 0.0), *((float(r), float(z)) for r, z in spec.profile), (0.0, float(spec.profile[-1][1]))]
     mesh = trimesh.creation.revolve(np.array(outline), sections=REVOLVE_SECTIONS)
     mesh.apply_translation((0.0, 0.0, z - h / 2))
     look = name[: -len("_geom")] + "_look" if name.endswith("_geom") else name + "_look"
     asset = body.root.asset.add("mesh", name=f"{look}_mesh", vertex=mesh.vertices.ravel(), face=mesh.faces.ravel())
     # MuJoCo moves a mesh's frame to its centre of volume: put the geom there.
-    body.add("geom", name=look, type="mesh", mesh=asset, pos=tuple(mesh.center_mass), rgba=common["rgba"],
+    body.add("geom", name=look, type="mesh", mesh=asset, pos=tuple(mesh.center_mass), rgba=rgba,
              contype=0, conaffinity=0, density=0.0)  # fmt: skip
-    return geom
 
 
 def _material_kw(spec) -> dict:
@@ -412,6 +425,9 @@ class _WorldBuilder:
         self._lay_out_ring()
         self._build_places()
         self._place_objects()
+        # Vessels the catalogue marks filled (a kettle of water) store their liquid's spheres.
+        self.liquid_particles.update(liq.add_fills(self.root, self.catalog, self.bodies, self.obj_specs,
+                                                   {*self.bodies, *self.liquid_particles}))  # fmt: skip
         self._build_controls()
         self._dress_places()
         robot = Robot(self.profile)
@@ -441,6 +457,7 @@ class _WorldBuilder:
             liquids=self.liquids,
             layout=self.layout,
             spills=self.spills,
+            liquid_particles=self.liquid_particles,
             controls=self.controls,
         )
 
@@ -619,7 +636,8 @@ class _WorldBuilder:
         for inner in self.contents[loc]:
             if inner in self.scene.portable and inner not in self.obj_half:
                 self._size_prop(inner)
-        sizes = self._row_sizes(self.contents[loc])
+        # A liquid in it (a pan of oil) lies under the row, as spheres: it takes no room in it.
+        sizes = self._row_sizes([o for o in self.contents[loc] if not _is_level(self.scene, o, loc)])
         half = _half(self.loc_specs[loc])
         if sizes:
             usable = min(max(2 * half[1] * PROP_REGION_SHRINK, sum(a + OBJECT_GAP for a, _ in sizes)), PROP_MAX_WIDTH)
@@ -714,6 +732,15 @@ class _WorldBuilder:
         self.fixed_objects: dict[str, tuple] = {}  # object id -> (body, its yaw, the yaw its place faces)
         self.liquids: dict[str, str] = {}
         self.spills: dict[str, Spill] = {}
+        self.liquid_particles: dict[str, liq.Liquid] = {}
+        # Vessels are hollow only where something in the world can pour: a thing the catalogue
+        # fills, or a liquid in a portable place. Elsewhere nothing can ever land in a cup, and a
+        # solid one steps 10 % cheaper (cando/218's five cups: 76 against 67 us a step).
+        self.pours = any(self.obj_specs[o].attributes.get("fill") for o in self.scene.objects) or any(
+            _is_level(self.scene, o, loc) and loc in self.scene.portable
+            for loc, objs in self.contents.items()
+            for o in objs
+        )
         # Holders first: a nested place is built while its holder's row is laid, then filled.
         for loc in sorted(self.contents, key=self._nesting_depth):
             objs = self.contents[loc]
@@ -766,21 +793,33 @@ class _WorldBuilder:
         name = f"obj_{len(self.bodies)}"
         body = self.root.worldbody.add("body", name=name, pos=pos, euler=(0, 0, yaw))
         if _is_level(self.scene, o, loc):
-            # Liquids are a level attribute of their location (see World.liquids): a patch of thin
-            # pieces that never collide, on the surface (a fixed one under the spill's own static
-            # body, or a prop's base, which carries them with it). A wipe takes them up (see
-            # :mod:`.spills`).
+            # Liquids are a level attribute of their location (see World.liquids). A liquid in a
+            # prop (a pan of oil) is free spheres resting in it (see :mod:`.liquids`); a spill on
+            # a fixed surface a patch of thin pieces that never collide, on the surface under the
+            # spill's own static body, which a wipe takes up (see :mod:`.spills`).
             if place.body is not None:
-                holder, surface, radius = place.body, PROP_BASE_THICKNESS, min(PUDDLE_RADIUS, *place.face.half[:2])
+                self.liquid_particles[o] = liq.add_prop_liquid(
+                    self.root, o, spec, place.body, place, self.loc_specs[loc]
+                )
             else:
-                holder, surface, radius = body, -self.obj_half[o][2] - DROP_HEIGHT, PUDDLE_RADIUS
-            self.spills[o] = add_spill(holder, o, _rgba(spec), loc, surface, radius,
-                                       on_surface=_on_face(place, pos, float(body.euler[2])))  # fmt: skip
+                surface = -self.obj_half[o][2] - DROP_HEIGHT  # the surface, in the body's frame
+                self.spills[o] = add_spill(body, o, _rgba(spec), loc, surface, PUDDLE_RADIUS,
+                                           on_surface=_on_face(place, pos, float(body.euler[2])))  # fmt: skip
             self.liquids[o] = loc
         elif spec.kind in ("appliance", "container", "surface") or spec.mass_kg() > FIXED_ABOVE_KG:
             # Appliances named as objects (kitchen[oven]) stand fixed in the room.
             _add_shape(body, spec, name=f"{name}_geom", z=0.0, **_material_kw(spec))
             self.fixed_objects[o] = (body, yaw, place.region.yaw)
+        elif liq.is_vessel(spec) and self.pours:
+            # A cup, a kettle, a watering can: hollow, open at the top, so a liquid rests in it
+            # and pours over its rim (see :mod:`.liquids`). A revolved one is drawn as its profile.
+            body.add("freejoint", name=f"{name}_free")
+            mass = max(float(spec.mass_kg()), MIN_MASS_KG)
+            revolve = spec.shape == "revolve" and bool(spec.profile)
+            liq.add_vessel(body, spec, name=f"{name}_geom", mass=mass, friction=spec.material.friction,
+                           hidden_group=HIDDEN_GEOM_GROUP, drawn=not revolve)  # fmt: skip
+            if revolve:
+                _add_look(body, spec, name=f"{name}_geom", z=0.0, rgba=_rgba(spec))
         else:
             body.add("freejoint", name=f"{name}_free")
             mass = max(float(spec.mass_kg()), MIN_MASS_KG)
@@ -1324,13 +1363,20 @@ def _build_prop(root, loc: str, spec, placement: Placement, stand_height: float)
     rim_h = min(max(0.0, 2 * half[2] - base_t), PROP_MAX_RIM)
     walls = 0 if rim_h <= PROP_MIN_RIM else 4 if spec.shape == "box" else 8
     # The catalogue's mass where it gives one (a cast-iron pan is heavy), spread over base and walls.
+    # A round prop whose catalogue entry gives a base smaller than its top (a frying pan) has
+    # walls that lean out: the top is its rated size, the floor the base's.
+    base_r = half[0]
+    flare = 0.0
+    if spec.shape != "box" and spec.attributes.get("base_diameter_m") and rim_h > PROP_MIN_RIM:
+        base_r = min(half[0], float(spec.attributes["base_diameter_m"]) / 2)
+        flare = (half[0] - base_r) / rim_h
     base_mass, wall_mass = PROP_BASE_MASS, PROP_WALL_MASS
     if spec.mass is not None:
         share = PROP_WALL_SHARE if walls else 0.0
         base_mass = max(float(spec.mass) * (1 - share), MIN_MASS_KG)
         wall_mass = float(spec.mass) * share / walls if walls else 0.0
     base = body.add("geom", name=f"{body.name}_base", type="box" if spec.shape == "box" else "cylinder",
-                    size=(half[0], half[1], base_t / 2) if spec.shape == "box" else (half[0], base_t / 2),
+                    size=(half[0], half[1], base_t / 2) if spec.shape == "box" else (base_r, base_t / 2),
                     pos=(0, 0, base_t / 2), rgba=rgba, mass=base_mass)  # fmt: skip
     if rim_h > PROP_MIN_RIM and spec.shape == "box":
         # A box, tray or crate: four straight walls.
@@ -1346,29 +1392,40 @@ def _build_prop(root, loc: str, spec, placement: Placement, stand_height: float)
             body.add("geom", name=f"{body.name}_rim{k}", type="box", size=(sx, sy, rim_h / 2),
                      pos=(px, py, base_t + rim_h / 2), rgba=rgba, mass=wall_mass)  # fmt: skip
     elif rim_h > PROP_MIN_RIM:
-        # Low walls around the base make bowls and baskets hold their contents.
+        # Low walls around the base make bowls and baskets hold their contents. A pan's lean out
+        # from a smaller base (catalogue base_diameter_m) to its rated top: each stave is tilted
+        # about its own tangent by the flare, its middle midway out.
         n = walls
-        r = half[0]
+        lean = math.atan(flare) if flare else 0.0
+        r = base_r + flare * rim_h / 2
         for k in range(n):
             a = 2 * math.pi * k / n
             body.add("geom", name=f"{body.name}_rim{k}", type="box",
-                     size=(PROP_WALL, r * math.sin(math.pi / n) + 0.004, rim_h / 2),
-                     pos=(r * math.cos(a), r * math.sin(a), base_t + rim_h / 2), euler=(0, 0, a), rgba=rgba,
-                     mass=wall_mass)  # fmt: skip
+                     size=(PROP_WALL, r * math.sin(math.pi / n) + 0.004, rim_h / 2 / math.cos(lean)),
+                     pos=(r * math.cos(a), r * math.sin(a), base_t + rim_h / 2),
+                     quat=_yaw_then_pitch(a, lean), rgba=rgba, mass=wall_mass)  # fmt: skip
     shrink = PROP_REGION_SHRINK
     headroom = max(PROP_MIN_HEADROOM, 2 * half[2])
     region = Region(center=(x, y, stand_height + base_t), half=(half[0] * shrink, half[1] * shrink, headroom),
                     yaw=placement.yaw)  # fmt: skip
+    # The judge's floor: a flared pan's is its base; its face widens with height (Face.flare).
+    floor = (base_r, base_r) if flare else (half[0], half[1])
     # The judge's face is the inside of the walls (the whole base of a plate); it moves with the prop.
     wall = 2 * PROP_WALL if spec.shape == "box" else PROP_WALL
     walled = rim_h >= WALLED_RIM
-    inner = (half[0] - wall, half[1] - wall) if rim_h > PROP_MIN_RIM else (half[0], half[1])
+    inner = (floor[0] - wall, floor[1] - wall) if rim_h > PROP_MIN_RIM else (half[0], half[1])
     face = Region(center=region.center, half=(*inner, headroom), yaw=placement.yaw)
     # For a prop, rim_z is relative to its body origin: the prop moves.
     load = spec.attributes.get("max_load_kg")
     return Place(loc, "prop", region, placement, body=body, support_geoms=[base], rim_z=base_t + max(rim_h, 0.0),
                  round=spec.shape != "box", max_load_kg=None if load is None else float(load),
-                 rule="container" if walled else "surface", face=face)  # fmt: skip
+                 rule="container" if walled else "surface", face=face, flare=flare)  # fmt: skip
+
+
+def _yaw_then_pitch(yaw: float, pitch: float) -> tuple[float, float, float, float]:
+    """The quaternion (w, x, y, z) of a turn by ``yaw`` about z, then by ``pitch`` about the new y."""
+    cy, sy, cp, sp = math.cos(yaw / 2), math.sin(yaw / 2), math.cos(pitch / 2), math.sin(pitch / 2)
+    return (cy * cp, -sy * sp, cy * sp, sy * cp)
 
 
 def _build_shelves(

@@ -43,6 +43,8 @@ __all__ = ["pick"]
 
 #: Things thinner than FLAT_HEIGHT are pinched with the fingertips this far above the support, metres.
 FLAT_TIP_CLEARANCE = 0.0015
+#: A wiping tool is taken with this share of its height below the fingertips.
+TOOL_FACE_SHARE = 0.5
 #: Round things are tried from this many directions over half a turn.
 JAW_ANGLES = 8
 #: Neighbours farther than this from the grasped thing cannot meet the open fingers, metres.
@@ -95,6 +97,10 @@ def pick(ctrl: Controller, name: str, bound_for: str | None = None) -> None:
         top_of += 2 * KNOB_HALF_HEIGHT  # a dial on top of it (a kettle's switch)
     # Flat things (a knife, a card) are pinched with the fingertips almost on the support.
     tips_up = FINGERTIP_CLEARANCE if ex[2] >= FLAT_HEIGHT else min(FLAT_TIP_CLEARANCE, 0.15 * ex[2])
+    if name in world.scene.tools and spec is not None:
+        # A tool that wipes (a sponge, a cloth) is taken by its upper part: its face stands
+        # below the fingertips, so a wipe presses the tool on the surface, not the fingers.
+        tips_up = max(tips_up, TOOL_FACE_SHARE * ex[2])
     grip_z = bottom + hanging_grip(ex[2], top_of - bottom, tips_up)
     if spec is None:
         grip_z = bottom + FINGER_LENGTH / 2 + FINGERTIP_CLEARANCE

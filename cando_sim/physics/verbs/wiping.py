@@ -259,6 +259,8 @@ def _check(ctrl: Controller, spill: str) -> None:
         raise PrimitiveError("precondition", f"the held {ctrl.holding} is a place, not a thing to wipe with")
     if spill not in ctrl.facts.liquids:
         raise PrimitiveError("precondition", f"{label} is not a spill")
+    if spill not in ctrl.world.spills:
+        raise PrimitiveError("precondition", f"the {label} is in a vessel, not spilled on a surface: it pours")
     where = ctrl.facts.liquids[spill]
     if where is None:
         raise PrimitiveError("precondition", f"the {label} is wiped already")
