@@ -112,10 +112,13 @@ MIN_PARTICLES = 6
 MIN_WALL = 0.01
 #: Density of the liquids, kg/m^3 (water; oil and juice are within 10 %).
 LIQUID_DENSITY = 1000.0
-#: Sliding, torsional and rolling friction: low, a liquid slides over what it wets.
+#: Sliding, torsional and rolling friction: low, a liquid slides over what it wets (read only
+#: where PARTICLE_CONDIM gives the contacts friction).
 PARTICLE_FRICTION = (0.05, 0.001, 0.0001)
-#: Contact dimension: 3 (sliding friction only); 1 (frictionless) lets the spheres skate off
-#: any slope forever, 4 and 6 (torsion, rolling) would only add rows without a liquid's analogue.
+#: Contact dimension: 1, frictionless, as a drop on a wetted surface; the viscous drag
+#: (PARTICLE_DRAG_TIME_S) stops a drop instead. 3 (sliding friction) costs the pour 2.3 times
+#: as much (benchmarks/liquids.py: 13.9 against 32.7 simulated s per wall s) for the same
+#: landing; 4 and 6 (torsion, rolling) would only add rows without a liquid's analogue.
 PARTICLE_CONDIM = 1
 #: Soft, overdamped contacts (time constant 10 ms, damping ratio 2): the spheres sink a
 #: little into each other and land without bouncing off a rim (a liquid does not bounce).
@@ -161,6 +164,7 @@ UPRIGHT_COS = math.cos(math.radians(2.0))
 #: The spheres wait this high above the world, this far apart, until they leave their source:
 #: out of every camera's view and apart, so they touch nothing (metres).
 PARK_Z, PARK_SPACING = 20.0, 0.05
+#: Gravity's pull, m/s^2 (MuJoCo's default, which every world keeps).
 GRAVITY = 9.81
 #: Geom group of a liquid's weight in its source (drawn by no camera: the renders show groups 0-2).
 BALLAST_GROUP = 5
@@ -367,11 +371,6 @@ def particle_count(volume_m3: float, fill: float = FILL_FRACTION) -> tuple[int, 
     return MAX_PARTICLES, (liquid / (MAX_PARTICLES * 4 / 3 * math.pi)) ** (1 / 3)
 
 
-def liquid_mass(inside: Inside, level: float) -> float:
-    """The mass of the liquid a vessel's inside holds filled to ``level``, kilograms."""
-    return LIQUID_DENSITY * inside.volume() * level
-
-
 # -- building -------------------------------------------------------------------------
 def _sphere(root, name: str, k: int, radius: float, mass: float, rgba, pos):
     # Parked, weightless (gravcomp 1), until the liquid runs out of its source (see flow).
@@ -409,7 +408,8 @@ def _fill(root, name: str, rgba, inside: Inside, source, level: float, scene_obj
     source.add("geom", name=f"{_safe(name)}_ballast", pos=(0.0, 0.0, inside.floor + depth / 2),
                mass=LIQUID_DENSITY * volume, contype=0, conaffinity=0, group=BALLAST_GROUP, rgba=(0, 0, 0, 0),
                **shape)  # fmt: skip
-    row = sum(1 for b in root.worldbody.body if b.name and b.name.endswith("_p0"))  # one row per liquid
+    # One row of parked spheres per liquid, beside those built before it.
+    row = sum(1 for b in root.worldbody.body if b.name and b.name.startswith("liq_") and b.name.endswith("_p0"))
     for k in range(n):
         pos = (PARK_SPACING * k, PARK_SPACING * 4 * row, PARK_Z)
         b, g = _sphere(root, _safe(name), k, radius, mass, rgba, pos)
@@ -510,7 +510,6 @@ class _State:
         self.volume = {name: liquid.volume for name, liquid in world.liquid_particles.items()}
         self.trees = np.array([m.body_treeid[b] for bs in self.bodies.values() for b in bs], dtype=int)
         self.nudged: list[int] = []  # dofs given a vanishing force to wake their sphere
-        self.particle_geoms = {int(g): name for name, gs in self.geoms.items() for g in gs}
         self.vessels = {
             o: vessel_inside(world.object_specs[o]) for o in world.objects if is_vessel(world.object_specs[o])
         }
@@ -524,9 +523,9 @@ class _State:
         self.jets: dict[str, np.ndarray] = {}  # liquid -> the flow's velocity while it flows
         for bodies in self.bodies.values():
             m.body_gravcomp[bodies] = 1.0
-        # The parked spheres sleep (MuJoCo leaves a sleeping tree out of the step: cando/11's
-        # 96 parked spheres cost 42 us a step awake against 15 without them); nothing else
-        # ever does, so every other body steps as it would with sleep off.
+        # The parked spheres sleep (MuJoCo leaves a sleeping tree out of the step: cando/11
+        # stepped 42 us with its 96 parked spheres awake, 28 asleep, 15 without liquids);
+        # nothing else ever does, so every other body steps as it would with sleep off.
         m.opt.enableflags |= mujoco.mjtEnableBit.mjENBL_SLEEP
         m.tree_sleep_policy[:] = mujoco.mjtSleepPolicy.mjSLEEP_NEVER
         m.tree_sleep_policy[self.trees] = mujoco.mjtSleepPolicy.mjSLEEP_ALLOWED
@@ -579,10 +578,11 @@ class _State:
             volume = min(rate * dt, excess)
             self.left[name] -= volume
             self.pending[name] += volume
-            each = self._each(name)
+            each, j = self._each(name), 0
             while self.pending[name] >= each and self.emitted[name] < len(self.bodies[name]):
-                self._launch(physics, name, src, where, head)
+                self._launch(physics, name, src, where, head, j)
                 self.pending[name] -= each
+                j += 1
             moved = True
         if moved:
             self._weigh(world, physics)
@@ -615,10 +615,11 @@ class _State:
             rate = WEIR_CD * 2 / 3 * width * math.sqrt(2 * GRAVITY) * head**1.5
         return head, rate, out, excess
 
-    def _launch(self, physics, name: str, src: int, where: Outlet, head: float) -> None:
+    def _launch(self, physics, name: str, src: int, where: Outlet, head: float, j: int) -> None:
         """Sends the next parked sphere of ``name`` out of the outlet: over the rim at a weir's
         mean speed (2/3 sqrt(2 g h)), or along the spout at a jet's (sqrt(2 g h)); plus the
-        source's own velocity there."""
+        source's own velocity there. The ``j``-th sphere launched in one chunk starts j
+        diameters further along the stream, not inside the one before it."""
         m, d = physics.model, physics.data
         k = self.emitted[name]
         self.emitted[name] = k + 1
@@ -629,6 +630,7 @@ class _State:
             centre = where.point + where.way * (VESSEL_WALL / 2) + up * (r + 0.002)
         else:  # just past the spout's end
             centre = where.point + where.way * (r + 0.002)
+        centre = centre + where.way * (2 * r + 0.001) * j
         speed = _speed(where, head)
         vel6 = np.zeros(6)
         mujoco.mj_objectVelocity(m.ptr, d.ptr, mujoco.mjtObj.mjOBJ_BODY, src, vel6, 0)

@@ -134,7 +134,8 @@ def pour(ctrl: Controller, target: str, *, aim_offset: float = 0.0, extra_height
     # Of the two ways across the arm, the one whose far side is clear: tipped, the container's
     # body swings out opposite its mouth, as far as it reaches below the grip (a thermos held
     # by its top knocked over the coffee jar beside the cup).
-    now = servo.pose().wrist
+    wrist_before = servo.pose().wrist  # turned back to after the pour
+    now = wrist_before
     heading0 = space.work_pose(np.array(tpos[:2]))[2]
     reach = hang + height / 2 + width / 2
 
@@ -205,10 +206,10 @@ def pour(ctrl: Controller, target: str, *, aim_offset: float = 0.0, extra_height
         # the turn is predicted about a grip that stays put, but a full kettle sags in the jaws
         # as it tips (5 cm over its tilt, and its fingers came down into the teacup). Raised
         # apart from the turn, the jerk shook a watering can held by its sides out of the jaws.
-        now = servo.pose().pitch
-        low_now = min(_lowest(ctrl, held, now), _hand_lowest(ctrl, hand, now))
+        pitch_now = servo.pose().pitch
+        low_now = min(_lowest(ctrl, held, pitch_now), _hand_lowest(ctrl, hand, pitch_now))
         rise = max(0.0, t_top + POUR_LOW_CLEARANCE + extra_height - low_now)
-        space.bounded(servo.pose().lift + rise)
+        space.bounded(servo.pose().lift + rise)  # a rise past the lift's range is unreachable
         servo.wait(POUR_STEP_WAIT_S)
         tilt = max(tilt, flow.tilt())
     held_s = quiet_s = 0.0
@@ -227,7 +228,7 @@ def pour(ctrl: Controller, target: str, *, aim_offset: float = 0.0, extra_height
     # and the table (a thermos prised out of the jaws so).
     space.pitch_in_place(held_pitch, blocked_ok=("pitch", "x", "y", "lift"),
                          rise=max(0.0, space.bounded(lift_at) - servo.pose().lift))  # fmt: skip
-    servo.move(wrist=now, roll=0.0, blocked_ok=("wrist", "roll"))
+    servo.move(wrist=wrist_before, roll=0.0, blocked_ok=("wrist", "roll"))
     servo.wait(POUR_LAND_S)
     servo.move(arm=space.stowed_arm())
     _judge(ctrl, held, target, before, tilt)
