@@ -132,17 +132,27 @@ def primitive_speed(scene, plan) -> dict:
     for _, t, ctrl in rec.calls:
         chunks.append((round((t - prev) / dt), ctrl))
         prev = t
-    data.ctrl[:] = chunks[0][1]
-    mujoco.mj_step(model, data, chunks[0][0])  # to the first call's state, untimed
-    if world.liquid_particles:
-        liquids.flow(world, physics, chunks[0][0] * dt)
-    replay_start, replay_cpu = time.perf_counter(), time.process_time()
     poured = bool(world.liquid_particles)
+
+    def chunk(n: int) -> None:
+        if not poured:
+            mujoco.mj_step(model, data, n)
+            return
+        # The liquids' own physics after every chunk, as the servo runs it: stepped as the servo
+        # steps (dm_control's legacy step: the kinematics are the chunk's end when the flow reads
+        # them; after a bare mj_step they are one step stale, and the replay drifted off the run).
+        mujoco.mj_step2(model, data)
+        if n > 1:
+            mujoco.mj_step(model, data, n - 1)
+        mujoco.mj_step1(model, data)
+        liquids.flow(world, physics, n * dt)
+
+    data.ctrl[:] = chunks[0][1]
+    chunk(chunks[0][0])  # to the first call's state, untimed
+    replay_start, replay_cpu = time.perf_counter(), time.process_time()
     for n, ctrl in chunks[1:]:
         data.ctrl[:] = ctrl
-        mujoco.mj_step(model, data, n)
-        if poured:  # the liquids' own physics, as the servo runs it after every chunk
-            liquids.flow(world, physics, n * dt)
+        chunk(n)
     replay_wall = time.perf_counter() - replay_start
     replay_cpu = time.process_time() - replay_cpu
     same = tuple(float(q) for q in data.qpos) == result.physical.final_qpos  # is it the run's trajectory?
