@@ -37,9 +37,9 @@ them pushes up: a straight-walled pan held its oil to 91 degrees, then dumped it
 a round rim they leave across as wide a stretch as their size allows (the pan's oil left over
 +-6.6 cm of rim and missed the tin). A liquid's surface stays level, and it leaves from the
 rim's lowest point in a stream a few millimetres deep: that is what the level volume does.
-Resting spheres also cost every step of the episode (cando/11's 96 spheres: 104 against 23 us
-a step; parked and asleep they cost nearly nothing), for liquids that only lie there until
-they are poured.
+Resting spheres also cost every step of the episode (cando/134 at rest: 104 against 23 us
+a step), for liquids that only lie there until they are poured; parked and asleep, cando/11's
+96 spheres step at 28 us against 15 without liquids (42 awake).
 
 Contacts: the spheres have contact parameters of their own (:data:`PARTICLE_FRICTION`,
 :data:`PARTICLE_CONDIM`, :data:`PARTICLE_SOLREF`, :data:`PARTICLE_SOLIMP`,
