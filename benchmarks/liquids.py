@@ -85,8 +85,7 @@ def _resting(world, steps: int) -> float:
 
 
 def _spheres(world, physics) -> list[int]:
-    return [int(physics.bind(g).element_id) for x in world.liquid_particles.values() if x.kind == "particles"
-            for g in x.geoms]  # fmt: skip
+    return [int(physics.bind(g).element_id) for x in world.liquid_particles.values() for g in x.geoms]
 
 
 def _no_pairs(world, physics):

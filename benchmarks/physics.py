@@ -312,7 +312,7 @@ def stepping(scene, steps: int) -> dict:
           f"({prim['whole_steps']} steps)  ratio {w_rate / r_rate:6.1%}")  # fmt: skip
 
     liquids = getattr(prim["world"], "liquid_particles", {})  # none before liquids were particles
-    particles = sum(x.count for x in liquids.values() if x.kind == "particles")
+    particles = sum(x.count for x in liquids.values())
     return {"p_rate": p_rate, "r_rate": r_rate, "bare": bare, "cpu_ratio": cpu_ratio, "dt": dt, "particles": particles}
 
 

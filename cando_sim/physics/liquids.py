@@ -79,6 +79,7 @@ __all__ = [
     "add_fills",
     "held_particles",
     "in_source",
+    "source_of",
     "emitted",
     "positions",
     "state",
@@ -181,7 +182,6 @@ class Liquid:
     Attributes:
         name: its id: the scene's object id, or for a catalogue fill ``"<liquid> (<vessel>)"``.
         rgba: its colour (its catalogue spec's).
-        kind: ``"particles"`` (spheres).
         start: the place or object holding it at the start (its source).
         radius: the spheres' radius, metres.
         bodies: the spheres' MJCF bodies, parked until they leave the source.
@@ -195,7 +195,6 @@ class Liquid:
 
     name: str
     rgba: tuple
-    kind: str
     start: str
     radius: float
     bodies: list = dataclasses.field(default_factory=list)
@@ -393,7 +392,7 @@ def _fill(root, name: str, rgba, inside: Inside, source, level: float, scene_obj
     volume = inside.volume() * level
     n, radius = particle_count(inside.volume(), level)
     radius = min(radius, 0.9 * min(inside.half))  # a sphere fits the vessel's mouth
-    liquid = Liquid(name, rgba, "particles", start, radius, scene_object=scene_object, source=source,
+    liquid = Liquid(name, rgba, start, radius, scene_object=scene_object, source=source,
                     inside=inside, volume=volume, spout=spout)  # fmt: skip
     mass = LIQUID_DENSITY * volume / n
     # The liquid's weight, in the source's body from the start: a geom that never collides or
@@ -546,9 +545,7 @@ class _State:
 
     def in_source(self, name: str) -> float:
         """The fraction of a liquid still in its source."""
-        volume = self.left[name] + self.pending[name]
-        total = volume + self.emitted[name] * (self._each(name))
-        return volume / total if total > 0 else 0.0
+        return (self.left[name] + self.pending[name]) / self.volume[name]
 
     def _each(self, name: str) -> float:
         return self.volume[name] / len(self.bodies[name])
@@ -735,13 +732,6 @@ def positions(world, physics, name: str) -> np.ndarray:
     return np.array(physics.data.xpos[st.bodies[name][: st.emitted[name]]])
 
 
-def velocities(world, physics, name: str) -> np.ndarray:
-    """The linear velocities of a liquid's spheres that have left its source, (N, 3)."""
-    st = state(world, physics)
-    dofs = st.dofs[name][: st.emitted[name]]
-    return np.array(physics.data.qvel[dofs[:, None] + np.arange(3)])
-
-
 # -- reading --------------------------------------------------------------------------
 def _frames(world, physics) -> list[tuple[str, np.ndarray, np.ndarray, Inside]]:
     """(vessel, position, rotation, inside) of every vessel object now."""
@@ -835,6 +825,11 @@ def held_particles(world, physics, thing: str) -> dict[str, list[int]]:
         if ks:
             out[name] = ks
     return out
+
+
+def source_of(world, thing: str) -> Liquid | None:
+    """The liquid whose source ``thing`` is (its vessel or prop at the start), or None."""
+    return next((liquid for liquid in world.liquid_particles.values() if liquid.start == thing), None)
 
 
 def in_source(world, physics, thing: str) -> dict[str, float]:

@@ -238,7 +238,7 @@ class World:
     liquids: dict[str, str] = dataclasses.field(default_factory=dict)  # liquid id -> location holding it
     layout: tuple = ()  # (place name, Placement, Footprint) for everything on the ring
     spills: dict[str, Spill] = dataclasses.field(default_factory=dict)  # liquid id -> its patch of pieces
-    # Liquid id (a scene's in a prop, or a catalogue fill's) -> its spheres (see :mod:`.liquids`).
+    # Liquid id (a scene's in a prop, or a catalogue fill's) -> the liquid that pours (see :mod:`.liquids`).
     liquid_particles: dict[str, liq.Liquid] = dataclasses.field(default_factory=dict)
     controls: dict[tuple[str, str], Control] = dataclasses.field(default_factory=dict)  # (flag, entity) -> control
 
@@ -425,7 +425,7 @@ class _WorldBuilder:
         self._lay_out_ring()
         self._build_places()
         self._place_objects()
-        # Vessels the catalogue marks filled (a kettle of water) store their liquid's spheres.
+        # Vessels the catalogue marks filled (a kettle of water) hold their liquid (see :mod:`.liquids`).
         self.liquid_particles.update(liq.add_fills(self.root, self.catalog, self.bodies, self.obj_specs,
                                                    {*self.bodies, *self.liquid_particles}))  # fmt: skip
         self._build_controls()
@@ -636,7 +636,7 @@ class _WorldBuilder:
         for inner in self.contents[loc]:
             if inner in self.scene.portable and inner not in self.obj_half:
                 self._size_prop(inner)
-        # A liquid in it (a pan of oil) lies under the row, as spheres: it takes no room in it.
+        # A liquid in it (a pan of oil) lies under the row: it takes no room in it.
         sizes = self._row_sizes([o for o in self.contents[loc] if not _is_level(self.scene, o, loc)])
         half = _half(self.loc_specs[loc])
         if sizes:
@@ -794,9 +794,9 @@ class _WorldBuilder:
         body = self.root.worldbody.add("body", name=name, pos=pos, euler=(0, 0, yaw))
         if _is_level(self.scene, o, loc):
             # Liquids are a level attribute of their location (see World.liquids). A liquid in a
-            # prop (a pan of oil) is free spheres resting in it (see :mod:`.liquids`); a spill on
-            # a fixed surface a patch of thin pieces that never collide, on the surface under the
-            # spill's own static body, which a wipe takes up (see :mod:`.spills`).
+            # prop (a pan of oil) is a volume in it that pours out as spheres (see :mod:`.liquids`);
+            # a spill on a fixed surface a patch of thin pieces that never collide, on the surface
+            # under the spill's own static body, which a wipe takes up (see :mod:`.spills`).
             if place.body is not None:
                 self.liquid_particles[o] = liq.add_prop_liquid(
                     self.root, o, spec, place.body, place, self.loc_specs[loc]

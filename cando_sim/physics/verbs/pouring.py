@@ -246,7 +246,7 @@ def _aim(ctrl: Controller, held: str, height: float, spot, pitch: float, stream_
     spheres that left a moment ago, and the base swung 13 cm about the fern's pot.
     """
     servo = ctrl.servo
-    source = next((liquid for liquid in ctrl.world.liquid_particles.values() if liquid.start == held), None)
+    source = liq.source_of(ctrl.world, held)
     jet = liq.stream(ctrl.world, ctrl.physics, source.name) if source is not None else None
     for _ in range(POUR_AIM_PASSES):
         point = _exit_point(ctrl, held, height, pitch)
@@ -313,7 +313,7 @@ def _exit_point(ctrl: Controller, held: str, height: float, pitch: float) -> np.
     world = ctrl.world
     pos, mat = _pose_at(ctrl, held, pitch)
     # The source of a liquid pours from its outlet: its rim's lowest point or its spout's end.
-    source = next((liquid for liquid in world.liquid_particles.values() if liquid.start == held), None)
+    source = liq.source_of(world, held)
     if source is not None:
         return liq.outlet(source, pos, mat).point
     up = mat[:, 2]
